@@ -1,0 +1,37 @@
+/// @file precondition.hpp Checks of arguments: a violated precondition throws with a message naming the argument.
+#pragma once
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace divecore::detail {
+
+inline std::string format_value(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+/// Throws std::invalid_argument unless v is finite ("fn: arg = nan is not finite").
+inline void require_finite(const char* fn, const char* arg, double v) {
+  if (!std::isfinite(v)) {
+    throw std::invalid_argument(std::string(fn) + ": " + arg + " = " + format_value(v) + " is not finite");
+  }
+}
+
+/// Throws std::domain_error ("fn: arg = v is outside range") unless ok.
+inline void require_in(bool ok, const char* fn, const char* arg, double v, const char* range) {
+  if (!ok) {
+    throw std::domain_error(std::string(fn) + ": " + arg + " = " + format_value(v) + " is outside " + range);
+  }
+}
+
+/// Throws std::invalid_argument with "fn: what" unless ok.
+inline void require(bool ok, const char* fn, const std::string& what) {
+  if (!ok) throw std::invalid_argument(std::string(fn) + ": " + what);
+}
+
+}  // namespace divecore::detail
