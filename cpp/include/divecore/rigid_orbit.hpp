@@ -1,0 +1,228 @@
+/// @file rigid_orbit.hpp The rigid body's exact solution (sec:eqsystem): energy, orbit L(t), period T and solid angle S.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "elliptic.hpp"
+#include "elliptic_f.hpp"
+#include "precondition.hpp"
+#include "principal_axes.hpp"
+
+namespace divecore {
+
+/// E = L . I^-1 L / 2 (eq:conserveE in the principal frame).
+inline double energy(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& momentum) {
+  return 0.5 * momentum.dot(inertia.ldlt().solve(momentum));
+}
+
+/// Where an orbit lies on the L-sphere, in the principal frame with J_x > J_y > J_z.
+enum class Region {
+  twisting,    ///< l^2/J_y < 2E <= l^2/J_z: L circles the z axis (twisting somersault)
+  wobbling,    ///< l^2/J_x <= 2E < l^2/J_y: L circles the x axis (wobbling somersault)
+  separatrix,  ///< 2E = l^2/J_y: the orbit runs from pole (0, +-l, 0) to pole, or rests there
+};
+
+/// The orbit of the rigid body through L0 at t = 0: dL/dt = L x I^-1 L (eq:eom with A = 0), solved
+/// in Jacobi elliptic functions (eq:Lorbit, eq:Lsol, eq:tk) in the principal frame F_P and rotated
+/// back by R_p (as eq:L3orbit does). In the wobbling region the formulas hold with L_x <-> L_z,
+/// J_x <-> J_z swapped; on the separatrix they become hyperbolic.
+///
+/// Twisting region: L_x = s a_x cn(tau, m), L_y = a_y sn(tau, m), L_z = -s a_z dn(tau, m),
+/// tau = omega (t + c). The sign s and the phase shift c are found from L0.
+/// Precondition: I symmetric positive definite with distinct principal moments; L0 finite, non-zero.
+/// Invariant: |L(t)| = l and E(L(t)) = E for all t.
+class RigidOrbit {
+ public:
+  RigidOrbit(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& initial) {
+    const char* fn = "RigidOrbit";
+    detail::require(inertia.allFinite() && initial.allFinite(), fn, "inertia and L must be finite");
+    const PrincipalAxes axes = principal_axes(inertia);
+    detail::require(axes.moments[2] > 0, fn, "inertia must be positive definite");
+    detail::require(axes.moments[0] > axes.moments[1] && axes.moments[1] > axes.moments[2], fn,
+                    "the principal moments must be distinct (J_x > J_y > J_z)");
+    rotation_ = axes.rotation;
+    j_ = axes.moments;
+    const Eigen::Vector3d L = rotation_.transpose() * initial;
+    l_ = L.norm();
+    detail::require(l_ > 0, fn, "L must be non-zero");
+    const double jx = j_[0], jy = j_[1], jz = j_[2];
+    const double x2 = L.x() * L.x(), y2 = L.y() * L.y(), z2 = L.z() * L.z();
+    energy_ = 0.5 * (x2 / jx + y2 / jy + z2 / jz);
+    // Free of cancellation: 2E J_x - l^2 >= 0, l^2 - 2E J_z >= 0, and the sign of 2E J_y - l^2.
+    const double above_x = y2 * (jx / jy - 1) + z2 * (jx / jz - 1);
+    const double below_z = x2 * (1 - jz / jx) + y2 * (1 - jz / jy);
+    const double above_y = z2 * (jy / jz - 1) - x2 * (1 - jy / jx);
+    above_x_ = above_x / (l_ * l_);
+    below_z_ = below_z / (l_ * l_);
+    // On the separatrix to within the rounding of above_y: take the exact hyperbolic solution.
+    const double rounding = 8 * std::numeric_limits<double>::epsilon() * (z2 * (jy / jz - 1) + x2 * (1 - jy / jx));
+    if (std::abs(above_y) <= rounding) {
+      region_ = Region::separatrix;
+    } else if (above_y > 0) {
+      parameter_ = (jx - jy) * below_z / ((jy - jz) * above_x);  // eq:tk
+      region_ = parameter_ < 1 ? Region::twisting : Region::separatrix;
+    } else if (above_y < 0) {
+      parameter_ = (jy - jz) * above_x / ((jx - jy) * below_z);
+      region_ = parameter_ < 1 ? Region::wobbling : Region::separatrix;
+    }
+    if (region_ == Region::twisting) {
+      frequency_ = std::sqrt((jy - jz) * above_x / (jx * jy * jz));
+      amplitude_ = Eigen::Vector3d(std::sqrt(jx * below_z / (jx - jz)), std::sqrt(jy * below_z / (jy - jz)),
+                                   std::sqrt(jz * above_x / (jx - jz)));
+      sign_ = L.z() < 0 ? 1 : -1;
+      phase0_ = phase(L.y() / amplitude_.y(), sign_ * L.x() / amplitude_.x());
+    } else if (region_ == Region::wobbling) {
+      frequency_ = std::sqrt((jx - jy) * below_z / (jx * jy * jz));
+      amplitude_ = Eigen::Vector3d(std::sqrt(jx * below_z / (jx - jz)), std::sqrt(jy * above_x / (jx - jy)),
+                                   std::sqrt(jz * above_x / (jx - jz)));
+      sign_ = L.x() < 0 ? 1 : -1;
+      phase0_ = phase(L.y() / amplitude_.y(), sign_ * L.z() / amplitude_.z());
+    } else {
+      parameter_ = 1;
+      frequency_ = l_ * std::sqrt((jy - jz) * (jx - jy) / (jx * jz)) / jy;
+      amplitude_ = Eigen::Vector3d(l_ * std::sqrt(jx * (jy - jz) / (jy * (jx - jz))), l_,
+                                   l_ * std::sqrt(jz * (jx - jy) / (jy * (jx - jz))));
+      if (x2 == 0 && z2 == 0) {
+        resting_ = true;
+        sign_ = L.y() > 0 ? 1 : -1;
+      } else {
+        // L_x = s1 a_x sech, L_y = s2 l tanh, L_z = -s1 s2 a_z sech: s1 from L_x, s2 from L_z.
+        sign_ = L.x() >= 0 ? 1 : -1;
+        sign2_ = (L.z() > 0) == (sign_ > 0) ? -1 : 1;
+        const double sech = (std::abs(L.x()) + std::abs(L.z())) / (amplitude_.x() + amplitude_.z());
+        phase0_ = std::asinh(sign2_ * (L.y() / l_) / sech);
+      }
+    }
+  }
+
+  /// The orbit L(t) = R_p L(t; E, J, c) of eq:Lorbit / eq:L3orbit, given by its energy E, its
+  /// momentum l, the phase shift c of eq:tk (tau = omega (t + c)) and the sense s (+1: the
+  /// paper's counterclockwise twist). At t = -c the orbit passes (s a_x, 0, -s a_z) in F_P
+  /// (twisting), (-s a_x, 0, s a_z) (wobbling), or the separatrix point (s a_x, 0, -s a_z).
+  /// Precondition: l > 0 and l^2 / (2 J_x) <= E <= l^2 / (2 J_z); otherwise std::domain_error.
+  static RigidOrbit from_energy(const Eigen::Matrix3d& inertia, double energy, double momentum, double phase_shift = 0,
+                                int sense = 1) {
+    const char* fn = "RigidOrbit.from_energy";
+    detail::require_finite(fn, "energy", energy);
+    detail::require_finite(fn, "l", momentum);
+    detail::require_finite(fn, "c", phase_shift);
+    detail::require_in(momentum > 0, fn, "l", momentum, "(0, inf)");
+    detail::require(sense == 1 || sense == -1, fn, "s must be +1 or -1");
+    detail::require(inertia.allFinite(), fn, "inertia must be finite");
+    const PrincipalAxes axes = principal_axes(inertia);
+    const Eigen::Vector3d& j = axes.moments;
+    const double l2 = momentum * momentum;
+    const double lowest = l2 / (2 * j[0]), highest = l2 / (2 * j[2]);
+    if (!(energy >= lowest * (1 - 4e-16) && energy <= highest * (1 + 4e-16))) {
+      throw std::domain_error(std::string(fn) + ": energy = " + detail::format_value(energy) + " is outside [l^2/(2 J_x), l^2/(2 J_z)] = [" +
+                              detail::format_value(lowest) + ", " + detail::format_value(highest) + "]");
+    }
+    const double e = std::min(std::max(energy, lowest), highest);
+    // Where the orbit crosses L_y = 0: L_x^2 / J_x + L_z^2 / J_z = 2E with L_x^2 + L_z^2 = l^2.
+    const double x2 = std::max(0.0, j[0] * (l2 - 2 * e * j[2]) / (j[0] - j[2]));
+    const double z2 = std::max(0.0, j[2] * (2 * e * j[0] - l2) / (j[0] - j[2]));
+    const bool wobbling = 2 * e * j[1] < l2;
+    const double sx = wobbling ? -sense : sense, sz = wobbling ? sense : -sense;
+    Eigen::Vector3d start(sx * std::sqrt(x2), 0, sz * std::sqrt(z2));
+    if (start.squaredNorm() == 0) start = Eigen::Vector3d(0, momentum, 0);
+    RigidOrbit orbit(inertia, axes.rotation * start);
+    orbit.phase0_ += orbit.frequency_ * phase_shift;
+    return orbit;
+  }
+
+  /// L(t) in the body frame F_C.
+  Eigen::Vector3d operator()(double t) const { return rotation_ * principal_momentum(t); }
+
+  /// L(t) in the principal frame F_P.
+  Eigen::Vector3d principal_momentum(double t) const {
+    const double tau = frequency_ * t + phase0_;
+    if (region_ == Region::separatrix) {
+      if (resting_) return Eigen::Vector3d(0, sign_ * l_, 0);
+      const double sech = 1 / std::cosh(tau), tanh = std::tanh(tau);
+      return Eigen::Vector3d(sign_ * amplitude_.x() * sech, sign2_ * l_ * tanh,
+                             -sign_ * sign2_ * amplitude_.z() * sech);
+    }
+    const JacobiElliptic f = ellipj(tau, parameter_);
+    if (region_ == Region::twisting) {
+      return Eigen::Vector3d(sign_ * amplitude_.x() * f.cn, amplitude_.y() * f.sn, -sign_ * amplitude_.z() * f.dn);
+    }
+    return Eigen::Vector3d(-sign_ * amplitude_.x() * f.dn, amplitude_.y() * f.sn, sign_ * amplitude_.z() * f.cn);
+  }
+
+  double energy() const { return energy_; }        ///< E (eq:conserveE)
+  double momentum() const { return l_; }           ///< l = |L|
+  Region region() const { return region_; }
+  bool resting() const { return resting_; }         ///< at the unstable equilibrium (0, +-l, 0)
+  double parameter() const { return parameter_; }   ///< m = k^2 of eq:tk (1 on the separatrix)
+  double frequency() const { return frequency_; }   ///< d tau / dt
+  double phase_shift() const { return phase0_ / frequency_; }  ///< c of eq:tk: tau = omega (t + c)
+  int sign() const { return sign_; }                ///< s of eq:Lsol (s_1 on the separatrix)
+  const Eigen::Matrix3d& principal_rotation() const { return rotation_; }  ///< R_p
+  const Eigen::Vector3d& principal_moments() const { return j_; }         ///< (J_x, J_y, J_z)
+
+  /// T = 4 K(m) / omega (eq:T): the time to go once around the orbit. At a stable equilibrium
+  /// (the orbit shrunk to a point) it is the limit, the period of small oscillations about it.
+  /// Infinite on the separatrix.
+  double period() const {
+    if (region_ == Region::separatrix) return std::numeric_limits<double>::infinity();
+    return 4 * ellipk(parameter_) / frequency_;
+  }
+
+  /// The area A / l^2 swept per period between the orbit and the equator z = 0 of F_P, in the
+  /// gauge of the paper: A = int F(L) . dL, F(x) = l z (y, -x, 0) / (x^2 + y^2), i.e. minus l times
+  /// the integral of z d(longitude).
+  /// Twisting region: S(E / l^2, J) of eq:S, in (0, 2 pi], the same for both senses s; 2 pi at the
+  /// pure twist. Wobbling region: the orbit does not wind around the z axis, and A / l^2 is the
+  /// solid angle of the cap it encloses about the x axis (eq:S with x and z swapped, plus 2 pi),
+  /// positive for both senses; 0 at the cartwheel. On the separatrix the period is infinite and S is not defined: throws
+  /// std::domain_error.
+  double solid_angle() const {
+    const double jx = j_[0], jy = j_[1], jz = j_[2];
+    if (region_ == Region::separatrix) {
+      throw std::domain_error("RigidOrbit::solid_angle: the orbit is on the separatrix (2E = l^2/J_y), "
+                              "where the period is infinite and the solid angle is not defined");
+    }
+    if (region_ == Region::twisting) {
+      const double nu = -jz * (jx - jy) / (jx * (jy - jz));  // eq:S
+      return 4 * std::sqrt(jy / (jx * jz * (jy - jz) * above_x_)) *
+             ((jx - jz) * ellippi(nu, parameter_) - jx * below_z_ * ellipk(parameter_));
+    }
+    const double nu = -jx * (jy - jz) / (jz * (jx - jy));
+    const double swapped = 4 * std::sqrt(jy / (jx * jz * (jx - jy) * below_z_)) *
+                           ((jz - jx) * ellippi(nu, parameter_) + jz * above_x_ * ellipk(parameter_));
+    return swapped + 2 * 3.14159265358979323846;
+  }
+
+ private:
+  /// u0 with sn(u0) = sn, cn(u0) = cn; 0 where the orbit is a point (0/0). The complement 1 - m is
+  /// that of the stored m, so that u0 is consistent with ellipj(u, m).
+  double phase(double sn, double cn) const {
+    if (!std::isfinite(sn) || !std::isfinite(cn)) return 0;
+    return detail::jacobi_argument(sn, cn, parameter_, 1 - parameter_);
+  }
+
+  Eigen::Matrix3d rotation_;
+  Eigen::Vector3d j_;
+  Eigen::Vector3d amplitude_;
+  double above_x_ = 0, below_z_ = 0;  // H_x = 2E J_x / l^2 - 1 and H_z = 1 - 2E J_z / l^2 of eq:S
+  double l_ = 0, energy_ = 0, parameter_ = 0, frequency_ = 0, phase0_ = 0;
+  Region region_ = Region::twisting;
+  int sign_ = 1, sign2_ = 1;
+  bool resting_ = false;
+};
+
+/// T(E, I) of eq:T for momentum l (the orbit's period; see RigidOrbit::period).
+inline double period(const Eigen::Matrix3d& inertia, double energy, double momentum) {
+  return RigidOrbit::from_energy(inertia, energy, momentum).period();
+}
+
+/// S(E / l^2, I) of eq:S for momentum l (see RigidOrbit::solid_angle).
+inline double solid_angle(const Eigen::Matrix3d& inertia, double energy, double momentum) {
+  return RigidOrbit::from_energy(inertia, energy, momentum).solid_angle();
+}
+
+}  // namespace divecore
