@@ -1,0 +1,307 @@
+// divecore._core: the C++ core exposed to Python. Array arguments broadcast like numpy ufuncs;
+// the loops run with the GIL released.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <divecore/divecore.hpp>
+
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// Arguments broadcast against each other, as contiguous float64 arrays of one shape.
+struct Broadcast {
+  std::vector<Array> arrays;
+  std::vector<py::ssize_t> shape;
+  py::ssize_t size = 1;
+
+  const double* data(std::size_t k) const { return arrays[k].data(); }
+
+  /// An output array of the broadcast shape followed by `trailing`.
+  Array output(std::vector<py::ssize_t> trailing = {}) const {
+    std::vector<py::ssize_t> full = shape;
+    full.insert(full.end(), trailing.begin(), trailing.end());
+    return Array(full);
+  }
+};
+
+Broadcast broadcast(const std::vector<py::object>& args) {
+  py::module_ np = py::module_::import("numpy");
+  py::list converted;
+  for (const auto& a : args) converted.append(np.attr("asarray")(a, "dtype"_a = "float64"));
+  py::tuple together = np.attr("broadcast_arrays")(*converted);
+  Broadcast b;
+  for (auto item : together) b.arrays.push_back(Array::ensure(item));
+  const Array& first = b.arrays.front();
+  b.shape.assign(first.shape(), first.shape() + first.ndim());
+  b.size = first.size();
+  return b;
+}
+
+/// A 0-d result becomes a numpy float64 scalar, like scipy.special's functions.
+py::object scalar_or_array(const Array& a) {
+  if (a.ndim() == 0) return py::module_::import("numpy").attr("float64")(*a.data());
+  return a;
+}
+
+/// Evaluate f(i) -> T for each element with the GIL released.
+template <class F>
+void each(py::ssize_t n, F&& f) {
+  py::gil_scoped_release release;
+  for (py::ssize_t i = 0; i < n; ++i) f(i);
+}
+
+divecore::Shape shape_at(const Broadcast& b, std::size_t first, int dims, py::ssize_t i) {
+  divecore::Shape s(dims);
+  for (int k = 0; k < dims; ++k) s[k] = b.data(first + k)[i];
+  return s;
+}
+
+std::vector<py::object> as_objects(const py::args& args) {
+  std::vector<py::object> v;
+  for (auto a : args) v.push_back(py::reinterpret_borrow<py::object>(a));
+  return v;
+}
+
+void require_arity(const divecore::Body& body, std::size_t got, std::size_t per_coordinate, const char* fn) {
+  const std::size_t want = per_coordinate * body.shape_dimension();
+  if (got != want) {
+    throw py::type_error(std::string(fn) + "() takes " + std::to_string(want) + " array arguments for a body with " +
+                         std::to_string(body.shape_dimension()) + " shape coordinates, got " + std::to_string(got));
+  }
+}
+
+const char* region_name(divecore::Region r) {
+  switch (r) {
+    case divecore::Region::twisting: return "twisting";
+    case divecore::Region::wobbling: return "wobbling";
+    case divecore::Region::separatrix: return "separatrix";
+  }
+  return "";
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "divecore's compiled core: body model, elliptic functions, the rigid body's exact solution";
+  m.attr("__version__") = divecore::version();
+  m.attr("build_info") = py::dict("eigen_version"_a = divecore::eigen_version(), "eigen_dir"_a = DIVECORE_EIGEN_DIR,
+                                  "header_version"_a = DIVECORE_VERSION);
+
+  // --- elliptic functions -------------------------------------------------------------------
+  m.def("ellipk", [](py::object mm) {
+    const Broadcast b = broadcast({mm});
+    Array out = b.output();
+    double* o = out.mutable_data();
+    each(b.size, [&](py::ssize_t i) { o[i] = divecore::ellipk(b.data(0)[i]); });
+    return scalar_or_array(out);
+  }, "m"_a, "Complete elliptic integral of the first kind K(m), parameter m = k^2 in [0, 1).");
+  m.def("ellipe", [](py::object mm) {
+    const Broadcast b = broadcast({mm});
+    Array out = b.output();
+    double* o = out.mutable_data();
+    each(b.size, [&](py::ssize_t i) { o[i] = divecore::ellipe(b.data(0)[i]); });
+    return scalar_or_array(out);
+  }, "m"_a, "Complete elliptic integral of the second kind E(m), parameter m = k^2 in [0, 1].");
+  m.def("ellippi", [](py::object n, py::object mm) {
+    const Broadcast b = broadcast({n, mm});
+    Array out = b.output();
+    double* o = out.mutable_data();
+    each(b.size, [&](py::ssize_t i) { o[i] = divecore::ellippi(b.data(0)[i], b.data(1)[i]); });
+    return scalar_or_array(out);
+  }, "n"_a, "m"_a, "Complete elliptic integral of the third kind Pi(n, m), n < 1, m in [0, 1).");
+  m.def("ellipf", [](py::object phi, py::object mm) {
+    const Broadcast b = broadcast({phi, mm});
+    Array out = b.output();
+    double* o = out.mutable_data();
+    each(b.size, [&](py::ssize_t i) { o[i] = divecore::ellipf(b.data(0)[i], b.data(1)[i]); });
+    return scalar_or_array(out);
+  }, "phi"_a, "m"_a, "Incomplete elliptic integral of the first kind F(phi | m), m in [0, 1).");
+  m.def("ellipj", [](py::object u, py::object mm) {
+    const Broadcast b = broadcast({u, mm});
+    Array sn = b.output(), cn = b.output(), dn = b.output(), ph = b.output();
+    double *s = sn.mutable_data(), *c = cn.mutable_data(), *d = dn.mutable_data(), *p = ph.mutable_data();
+    each(b.size, [&](py::ssize_t i) {
+      const divecore::JacobiElliptic f = divecore::ellipj(b.data(0)[i], b.data(1)[i]);
+      s[i] = f.sn;
+      c[i] = f.cn;
+      d[i] = f.dn;
+      p[i] = f.am;
+    });
+    return py::make_tuple(scalar_or_array(sn), scalar_or_array(cn), scalar_or_array(dn), scalar_or_array(ph));
+  }, "u"_a, "m"_a, "Jacobi elliptic functions (sn, cn, dn, ph) of (u, m), m in [0, 1]; ph is the amplitude.");
+
+  // --- body model ---------------------------------------------------------------------------
+  py::class_<divecore::Segment>(m, "Segment", "A rigid segment and the joint that hangs it on its parent (sec:model).")
+      .def(py::init([](std::string name, double mass, const Eigen::Matrix3d& inertia, int parent,
+                       const Eigen::Vector3d& joint_on_parent, const Eigen::Vector3d& joint_on_self,
+                       const Eigen::Vector3d& axis, double direction, int coordinate) {
+             return divecore::Segment{std::move(name), mass, inertia, parent, joint_on_parent,
+                                      joint_on_self, axis, direction, coordinate};
+           }),
+           "name"_a, "mass"_a, "inertia"_a, "parent"_a = -1, "joint_on_parent"_a = Eigen::Vector3d::Zero(),
+           "joint_on_self"_a = Eigen::Vector3d::Zero(), "axis"_a = Eigen::Vector3d::UnitX(), "direction"_a = 1.0,
+           "coordinate"_a = -1)
+      .def_readonly("name", &divecore::Segment::name)
+      .def_readonly("mass", &divecore::Segment::mass)
+      .def_readonly("inertia", &divecore::Segment::inertia)
+      .def_readonly("parent", &divecore::Segment::parent)
+      .def_readonly("joint_on_parent", &divecore::Segment::joint_on_parent)
+      .def_readonly("joint_on_self", &divecore::Segment::joint_on_self)
+      .def_readonly("axis", &divecore::Segment::axis)
+      .def_readonly("direction", &divecore::Segment::direction)
+      .def_readonly("coordinate", &divecore::Segment::coordinate)
+      .def("__repr__", [](const divecore::Segment& s) {
+        return "Segment('" + s.name + "', mass=" + divecore::detail::format_value(s.mass) + ")";
+      });
+
+  py::class_<divecore::Body>(m, "Body", "The athlete as a tree of rigid segments (sec:model).")
+      .def(py::init<std::vector<divecore::Segment>, std::vector<std::string>>(), "segments"_a, "coordinates"_a)
+      .def_static("frohlich", &divecore::Body::frohlich,
+                  "The paper's three-segment model of Frohlich's athlete (app:modelparameters).")
+      .def_property_readonly("segments", &divecore::Body::segments)
+      .def_property_readonly("coordinates", &divecore::Body::coordinates)
+      .def_property_readonly("mass", &divecore::Body::mass)
+      .def_property_readonly("shape_dimension", &divecore::Body::shape_dimension)
+      .def("inertia", [](const divecore::Body& body, py::args args) {
+        require_arity(body, args.size(), 1, "inertia");
+        const Broadcast b = broadcast(as_objects(args));
+        Array out = b.output({3, 3});
+        double* o = out.mutable_data();
+        const int dims = body.shape_dimension();
+        each(b.size, [&](py::ssize_t i) {
+          Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(o + 9 * i) = body.inertia(shape_at(b, 0, dims, i));
+        });
+        return out;
+      }, "Tensor of inertia I (eq:I) for shape angles (one array per coordinate, e.g. alpha_l, alpha_r); "
+         "returns (..., 3, 3).")
+      .def("momentum_shift", [](const divecore::Body& body, py::args args) {
+        require_arity(body, args.size(), 2, "momentum_shift");
+        const Broadcast b = broadcast(as_objects(args));
+        Array out = b.output({3});
+        double* o = out.mutable_data();
+        const int dims = body.shape_dimension();
+        each(b.size, [&](py::ssize_t i) {
+          Eigen::Map<Eigen::Vector3d>(o + 3 * i) = body.momentum_shift(shape_at(b, 0, dims, i), shape_at(b, dims, dims, i));
+        });
+        return out;
+      }, "Momentum shift A (eq:A) for shape angles then shape velocities (e.g. alpha_l, alpha_r, dalpha_l, "
+         "dalpha_r); returns (..., 3).")
+      .def("centres", [](const divecore::Body& body, py::args args) {
+        require_arity(body, args.size(), 1, "centres");
+        const Broadcast b = broadcast(as_objects(args));
+        const py::ssize_t segments = static_cast<py::ssize_t>(body.segments().size());
+        Array out = b.output({segments, 3});
+        double* o = out.mutable_data();
+        const int dims = body.shape_dimension();
+        each(b.size, [&](py::ssize_t i) {
+          const divecore::Pose p = body.pose(shape_at(b, 0, dims, i));
+          for (py::ssize_t k = 0; k < segments; ++k) Eigen::Map<Eigen::Vector3d>(o + 3 * (i * segments + k)) = p.centre[k];
+        });
+        return out;
+      }, "Centre-of-mass vectors C_i of every segment (eq:Cb); returns (..., segments, 3).")
+      .def("principal", [](const divecore::Body& body, py::args args) {
+        require_arity(body, args.size(), 1, "principal");
+        const Broadcast b = broadcast(as_objects(args));
+        Array angle = b.output(), moments = b.output({3});
+        double *a = angle.mutable_data(), *j = moments.mutable_data();
+        const int dims = body.shape_dimension();
+        each(b.size, [&](py::ssize_t i) {
+          const divecore::PrincipalAxes axes = divecore::principal_axes(body.inertia(shape_at(b, 0, dims, i)));
+          if (!axes.about_x) throw std::domain_error("principal: R_p is not a rotation about x for this shape; use principal_axes");
+          a[i] = axes.angle;
+          Eigen::Map<Eigen::Vector3d>(j + 3 * i) = axes.moments;
+        });
+        return py::make_tuple(scalar_or_array(angle), moments);
+      }, "The principal angle p (eq:p) and J = (J_x, J_y, J_z) (eq:J) for shape angles.")
+      .def("tilt", [](const divecore::Body& body, const std::string& code) { return divecore::tilt(body, code); },
+           "code"_a, "The tilt Theta (eq:tilt) of the impulsive shape change named by an arm code, e.g. 'LU', 'HL'.")
+      .def("tilt_between", [](const divecore::Body& body, const std::vector<double>& from, const std::vector<double>& to) {
+        divecore::Shape a(static_cast<int>(from.size())), c(static_cast<int>(to.size()));
+        for (std::size_t k = 0; k < from.size(); ++k) a[k] = from[k];
+        for (std::size_t k = 0; k < to.size(); ++k) c[k] = to[k];
+        return divecore::tilt(body, a, c);
+      }, "start"_a, "end"_a, "The tilt Theta (eq:tilt) of an impulsive shape change along the straight path start -> end.")
+      .def("abduction_constants", [](const divecore::Body& body) { return divecore::AbductionModel(body).constants(); },
+           "The constants a_0..a_7 of app:components, derived from the segment data.")
+      .def("__repr__", [](const divecore::Body& b) {
+        return "Body(" + std::to_string(b.segments().size()) + " segments, mass=" + divecore::detail::format_value(b.mass()) + ")";
+      });
+
+  m.def("abduction_inertia", [](const divecore::Body& body, py::object left, py::object right) {
+    const divecore::AbductionModel model(body);
+    const Broadcast b = broadcast({left, right});
+    Array out = b.output({3, 3});
+    double* o = out.mutable_data();
+    each(b.size, [&](py::ssize_t i) {
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(o + 9 * i) = model.inertia(b.data(0)[i], b.data(1)[i]);
+    });
+    return out;
+  }, "body"_a, "alpha_l"_a, "alpha_r"_a, "I from the closed forms of app:components.");
+  m.def("abduction_momentum_coefficients", [](const divecore::Body& body, py::object left, py::object right) {
+    const divecore::AbductionModel model(body);
+    const Broadcast b = broadcast({left, right});
+    Array out = b.output({2});
+    double* o = out.mutable_data();
+    each(b.size, [&](py::ssize_t i) { Eigen::Map<Eigen::Vector2d>(o + 2 * i) = model.momentum_coefficients(b.data(0)[i], b.data(1)[i]); });
+    return out;
+  }, "body"_a, "alpha_l"_a, "alpha_r"_a, "(A_l, A_r) of eq:A3 from the closed forms of app:components.");
+
+  m.def("principal_axes", [](const Eigen::Matrix3d& inertia) {
+    const divecore::PrincipalAxes a = divecore::principal_axes(inertia);
+    return py::make_tuple(a.rotation, a.moments);
+  }, "inertia"_a, "(R_p, J): J = R_p^t I R_p diagonal and descending, det R_p = 1 (eq:J).");
+  m.def("rotation_x", &divecore::rotation_x, "angle"_a, "R_x(angle).");
+
+  // --- rigid body ---------------------------------------------------------------------------
+  m.def("energy", [](const Eigen::Matrix3d& inertia, const Eigen::Vector3d& L) { return divecore::energy(inertia, L); },
+        "inertia"_a, "L"_a, "E = L . I^-1 L / 2 (eq:conserveE).");
+  m.def("period", [](const Eigen::Matrix3d& inertia, py::object e, py::object l) {
+    const Broadcast b = broadcast({e, l});
+    Array out = b.output();
+    double* o = out.mutable_data();
+    each(b.size, [&](py::ssize_t i) { o[i] = divecore::period(inertia, b.data(0)[i], b.data(1)[i]); });
+    return scalar_or_array(out);
+  }, "inertia"_a, "energy"_a, "l"_a, "T(E, I) of eq:T for momentum l; energy and l broadcast.");
+  m.def("solid_angle", [](const Eigen::Matrix3d& inertia, py::object e, py::object l) {
+    const Broadcast b = broadcast({e, l});
+    Array out = b.output();
+    double* o = out.mutable_data();
+    each(b.size, [&](py::ssize_t i) { o[i] = divecore::solid_angle(inertia, b.data(0)[i], b.data(1)[i]); });
+    return scalar_or_array(out);
+  }, "inertia"_a, "energy"_a, "l"_a, "S(E / l^2, I) of eq:S for momentum l; energy and l broadcast.");
+  py::class_<divecore::RigidOrbit>(m, "RigidOrbit",
+                                   "The rigid body's orbit through L0 at t = 0, exact in Jacobi elliptic functions "
+                                   "(eq:Lorbit, eq:Lsol, eq:tk).")
+      .def(py::init<const Eigen::Matrix3d&, const Eigen::Vector3d&>(), "inertia"_a, "L0"_a)
+      .def_static("from_energy", &divecore::RigidOrbit::from_energy, "inertia"_a, "energy"_a, "l"_a, "c"_a = 0.0,
+                  "s"_a = 1,
+                  "The orbit R_p L(t; E, I, c) of eq:Lorbit by energy E, momentum l, phase shift c and sense s.")
+      .def("__call__", [](const divecore::RigidOrbit& orbit, py::object t) {
+        const Broadcast b = broadcast({t});
+        Array out = b.output({3});
+        double* o = out.mutable_data();
+        each(b.size, [&](py::ssize_t i) { Eigen::Map<Eigen::Vector3d>(o + 3 * i) = orbit(b.data(0)[i]); });
+        return out;
+      }, "t"_a, "L(t) in the body frame; t broadcasts, the result has shape t.shape + (3,).")
+      .def_property_readonly("energy", &divecore::RigidOrbit::energy)
+      .def_property_readonly("momentum", &divecore::RigidOrbit::momentum)
+      .def_property_readonly("region", [](const divecore::RigidOrbit& o) { return region_name(o.region()); })
+      .def_property_readonly("resting", &divecore::RigidOrbit::resting)
+      .def_property_readonly("parameter", &divecore::RigidOrbit::parameter)
+      .def_property_readonly("frequency", &divecore::RigidOrbit::frequency)
+      .def_property_readonly("phase_shift", &divecore::RigidOrbit::phase_shift)
+      .def_property_readonly("sign", &divecore::RigidOrbit::sign)
+      .def_property_readonly("period", &divecore::RigidOrbit::period)
+      .def_property_readonly("solid_angle", &divecore::RigidOrbit::solid_angle)
+      .def_property_readonly("principal_rotation", &divecore::RigidOrbit::principal_rotation)
+      .def_property_readonly("principal_moments", &divecore::RigidOrbit::principal_moments);
+}

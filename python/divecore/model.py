@@ -1,0 +1,65 @@
+"""The body model's headline numbers (app:modelparameters, app:components, eq:tilt)."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from ._core import Body
+
+__all__ = ["ModelSummary", "model_summary"]
+
+
+@dataclass(frozen=True)
+class ModelSummary:
+    """I_s (layout UU), J_t (twist position DU, principal frame), p at DU, the tilts X and Y and a_0..a_7."""
+
+    mass: float
+    layout_inertia: tuple[float, float, float]
+    twist_inertia: tuple[float, float, float]
+    twist_angle: float
+    tilt_x: float
+    tilt_y: float
+    constants: tuple[float, ...]
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), indent=2)
+
+    def to_text(self) -> str:
+        def diag(v):
+            return "diag(" + ", ".join(f"{x:.4f}" for x in v) + ")"
+
+        a = ", ".join(f"a{k} = {x:.3f}" for k, x in enumerate(self.constants))
+        return "\n".join(
+            [
+                f"mass M        = {self.mass:.3f} kg",
+                f"I_s (UU)      = {diag(self.layout_inertia)} kg m^2",
+                f"J_t (DU)      = {diag(self.twist_inertia)} kg m^2",
+                f"p (DU)        = {self.twist_angle:.5f} rad",
+                f"X (LU tilt)   = {self.tilt_x:.5f} rad",
+                f"Y (HL tilt)   = {self.tilt_y:.5f} rad",
+                f"app:components: {a}",
+            ]
+        )
+
+
+def model_summary(body: Body | None = None) -> ModelSummary:
+    """The model's I_s, J_t, p(DU), X = -Theta(LU), Y = Theta(HL) and a_0..a_7 (default: Frohlich's athlete)."""
+    body = Body.frohlich() if body is None else body
+    layout = np.diag(body.inertia(math.pi, math.pi))
+    p, twist = body.principal(0.0, math.pi)
+    return ModelSummary(
+        mass=body.mass,
+        layout_inertia=tuple(float(x) for x in layout),
+        twist_inertia=tuple(float(x) for x in twist),
+        twist_angle=float(p),
+        tilt_x=-body.tilt("LU"),
+        tilt_y=body.tilt("HL"),
+        constants=tuple(float(x) for x in body.abduction_constants()),
+    )
