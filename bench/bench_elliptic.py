@@ -1,0 +1,62 @@
+"""Benchmark 1 (issue #5): our elliptic functions against scipy.special, 1e6 random elements.
+
+Prints ns per element and the ratio scipy / divecore, both measured in this run (the machines are
+shared and noisy; only ratios are comparable between runs). Also checks the two agree.
+
+    python bench/bench_elliptic.py [--elements 1000000] [--repeat 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+import scipy.special as sc
+
+import divecore
+
+
+def best_time(f, repeat: int) -> float:
+    best = float("inf")
+    for _ in range(repeat):
+        start = time.perf_counter()
+        f()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def scipy_ellippi(n, m):
+    # Pi(n, m) = R_F(0, 1 - m, 1) + n/3 R_J(0, 1 - m, 1, 1 - n)
+    y = 1 - m
+    return sc.elliprf(0, y, 1) + n / 3 * sc.elliprj(0, y, 1, 1 - n)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--elements", type=int, default=1_000_000)
+    parser.add_argument("--repeat", type=int, default=5)
+    args = parser.parse_args()
+    rng = np.random.default_rng(0)
+    count = args.elements
+    m = rng.uniform(0, 1, count) * (1 - 1e-12)
+    u = rng.uniform(-50, 50, count)
+    n = rng.uniform(-10, 0.99, count)
+    cases = [
+        ("ellipk", lambda: divecore.ellipk(m), lambda: sc.ellipk(m)),
+        ("ellipe", lambda: divecore.ellipe(m), lambda: sc.ellipe(m)),
+        ("ellippi", lambda: divecore.ellippi(n, m), lambda: scipy_ellippi(n, m)),
+        ("ellipj", lambda: divecore.ellipj(u, m), lambda: sc.ellipj(u, m)),
+    ]
+    print(f"{count} elements, best of {args.repeat}")
+    print(f"{'function':10s} {'divecore ns/el':>15s} {'scipy ns/el':>12s} {'scipy/divecore':>15s} {'max |diff|':>11s}")
+    for name, ours, theirs in cases:
+        a, b = np.asarray(ours()), np.asarray(theirs())
+        diff = float(np.max(np.abs(a - b) / np.maximum(1, np.abs(b))))
+        t_ours = best_time(ours, args.repeat)
+        t_theirs = best_time(theirs, args.repeat)
+        print(f"{name:10s} {1e9 * t_ours / count:15.1f} {1e9 * t_theirs / count:12.1f} {t_theirs / t_ours:15.2f} {diff:11.1e}")
+
+
+if __name__ == "__main__":
+    main()
