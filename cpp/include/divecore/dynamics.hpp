@@ -1,0 +1,325 @@
+/// @file dynamics.hpp Running stages: eq:eom with the running integrals of eq:cab and the orientation of eq:eoo.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "body.hpp"
+#include "kick.hpp"
+#include "ode_integrate.hpp"
+#include "orientation.hpp"
+#include "precondition.hpp"
+#include "quadrature.hpp"
+#include "rigid_orbit.hpp"
+#include "stage.hpp"
+
+namespace divecore {
+
+/// Accuracy and method of a run.
+struct RunOptions {
+  double rtol = 1e-10;  ///< relative tolerance of the integration, > 0
+  /// Absolute tolerance, > 0, scaled per component: atol * l for L and int Omega . L, atol * l^2
+  /// for the area, atol for the winding and the quaternion.
+  double atol = 1e-10;
+  long max_steps = 1000000;  ///< most steps per stage
+  /// Rest stages from the exact solution (RigidOrbit) instead of integration: L, E, the phases and
+  /// the orientation exactly; the area and the winding by Gauss-Legendre quadrature.
+  bool exact_rigid = false;
+};
+
+/// The right-hand side of one stage: dL/dt = L x Omega with Omega = I^-1 (L - A) (eq:eom),
+/// d/dt int Omega . L (eq:cab), the area rate F(L) . dL/dt = -l z dlambda/dt, the longitude
+/// rate dlambda/dt, and dq/dt of eq:eoo.
+class StageDynamics {
+ public:
+  StageDynamics(const Body& body, const ShapeSchedule& schedule, double l)
+      : body_(&body), schedule_(&schedule), l_(l), moving_(schedule.moving()) {
+    if (!moving_) rest_inverse_ = body.inertia(schedule.start()).inverse();
+  }
+
+  /// Omega = I^-1 (L - A) at time t.
+  Eigen::Vector3d angular_velocity(double t, const Eigen::Vector3d& L) const {
+    if (!moving_) return rest_inverse_ * L;
+    const ShapeState s = (*schedule_)(t);
+    const auto [inertia, shift] = body_->inertia_and_momentum_shift(s.angle, s.rate);
+    return inertia.partialPivLu().solve(L - shift);
+  }
+
+  void operator()(double t, const MotionState& y, MotionState& dy) const {
+    const Eigen::Vector3d L = y.segment<3>(motion::L);
+    const Eigen::Vector3d omega = angular_velocity(t, L);
+    const Eigen::Vector3d Ldot = L.cross(omega);
+    dy.segment<3>(motion::L) = Ldot;
+    dy[motion::phase] = omega.dot(L);
+    const double rho2 = L.x() * L.x() + L.y() * L.y();
+    const double lambda_dot = rho2 > 0 ? (L.x() * Ldot.y() - L.y() * Ldot.x()) / rho2 : 0.0;
+    dy[motion::winding] = lambda_dot;
+    dy[motion::area] = -l_ * L.z() * lambda_dot;
+    dy.segment<4>(motion::q) = quaternion_rate(y.segment<4>(motion::q), omega);
+  }
+
+ private:
+  const Body* body_;
+  const ShapeSchedule* schedule_;
+  double l_;
+  bool moving_;
+  Eigen::Matrix3d rest_inverse_ = Eigen::Matrix3d::Identity();
+};
+
+namespace detail {
+
+inline constexpr double two_pi = 6.283185307179586476925;
+
+inline MotionState start_state(const Eigen::Vector3d& L, const Eigen::Vector4d& q) {
+  MotionState y = MotionState::Zero();
+  y.segment<3>(motion::L) = L;
+  y.segment<4>(motion::q) = q;
+  return y;
+}
+
+inline ode::Options<MotionState> integration_options(const RunOptions& o, double l) {
+  detail::require_finite("run", "rtol", o.rtol);
+  detail::require_finite("run", "atol", o.atol);
+  detail::require_in(o.rtol > 0, "run", "rtol", o.rtol, "(0, inf)");
+  detail::require_in(o.atol > 0, "run", "atol", o.atol, "(0, inf)");
+  ode::Options<MotionState> options;
+  options.rtol = o.rtol;
+  MotionState atol = MotionState::Constant(o.atol);
+  atol.segment<3>(motion::L).setConstant(o.atol * l);
+  atol[motion::phase] = o.atol * l;
+  atol[motion::area] = o.atol * l * l;
+  options.atol = atol;
+  options.max_steps = o.max_steps;
+  return options;
+}
+
+/// Fill the summary's derived columns from the integrals.
+inline void finish_summary(StageSummary& s, const Body& body, const Stage& stage, double l) {
+  s.start_energy = energy(body.inertia(stage.start_shape()), s.start);
+  s.end_energy = energy(body.inertia(stage.end_shape()), s.end);
+  s.somersaults = (s.dynamic_phase - s.area / (l * l)) / two_pi;
+  if (stage.kind() == StageKind::rest) {
+    s.period = RigidOrbit(body.inertia(stage.start_shape()), s.start).period();
+  } else {
+    s.period = s.twists != 0 ? s.duration / std::abs(s.twists) : std::numeric_limits<double>::infinity();
+  }
+}
+
+/// Area and longitude increments along a path L(u), u in [0, 1], given dL/du: composite
+/// Gauss-Legendre with `panels` panels.
+template <class Path>
+std::pair<double, double> area_and_winding(const Path& path, double l, int panels) {
+  static const GaussLegendre rule(12);
+  double area = 0, winding = 0;
+  for (int p = 0; p < panels; ++p) {
+    for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
+      const double u = (p + rule.nodes[k]) / panels;
+      const auto [L, Ldot] = path(u);
+      const double rho2 = L.x() * L.x() + L.y() * L.y();
+      if (rho2 == 0) continue;
+      const double lambda_dot = (L.x() * Ldot.y() - L.y() * Ldot.x()) / rho2;
+      const double w = rule.weights[k] / panels;
+      winding += w * lambda_dot;
+      area += w * (-l * L.z() * lambda_dot);
+    }
+  }
+  return {area, winding};
+}
+
+}  // namespace detail
+
+/// Run one stage from L0 with orientation q0 (R(q0) maps the body frame to space). A rest or a
+/// move is integrated with our Dormand-Prince 5(4) (or, with exact_rigid, a rest is evaluated
+/// from RigidOrbit); a kick applies eq:Lkick, q+ = q- R_x(-Theta), and adds the kick's dynamic
+/// phase -L_x Theta / l and the area of its arc. `observer(segment)` sees every accepted step's
+/// dense output (ode::DenseSegment<MotionState>, times from 0 at the stage's start).
+template <class Observer = ode::NoObserver>
+StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector3d& L0, const Eigen::Vector4d& q0,
+                       const RunOptions& options = {}, Observer&& observer = {}) {
+  const char* fn = "run_stage";
+  detail::require(L0.allFinite() && q0.allFinite(), fn, "L and q must be finite");
+  const double l = L0.norm();
+  detail::require(l > 0, fn, "L must be non-zero");
+  detail::require(std::abs(q0.norm() - 1) < 1e-6, fn, "q must be a unit quaternion");
+  StageSummary s;
+  s.code = stage.code();
+  s.kind = stage.kind();
+  s.duration = stage.duration();
+  s.start = L0;
+  s.start_orientation = q0;
+
+  if (stage.kind() == StageKind::kick) {
+    const double theta = tilt(body, stage.start_shape(), stage.end_shape());
+    s.end = rotation_x(theta) * L0;  // eq:Lkick
+    const Eigen::Vector4d turn(std::cos(-theta / 2), std::sin(-theta / 2), 0, 0);
+    s.end_orientation = quaternion_product(q0, turn).normalized();
+    s.dynamic_phase = -L0.x() * theta / l;
+    const auto [area, winding] = detail::area_and_winding(
+        [&](double u) {
+          const Eigen::Vector3d L = rotation_x(u * theta) * L0;
+          return std::make_pair(L, Eigen::Vector3d(theta * Eigen::Vector3d::UnitX().cross(L)));
+        },
+        l, 8);
+    s.area = area;
+    s.twists = winding / detail::two_pi;
+    detail::finish_summary(s, body, stage, l);
+    s.energy = s.end_energy;
+    return s;
+  }
+
+  if (stage.kind() == StageKind::rest && options.exact_rigid) {
+    const Eigen::Matrix3d inertia = body.inertia(stage.start_shape());
+    const RigidOrbit orbit(inertia, L0);
+    const Eigen::Matrix3d inverse = inertia.inverse();
+    const double tau = s.duration;
+    s.end = orbit(tau);
+    s.energy = orbit.energy();
+    s.dynamic_phase = 2 * orbit.energy() * tau / l;
+    const double T = orbit.period();
+    const int panels = std::max(1, static_cast<int>(std::ceil(std::isfinite(T) ? 16 * tau / T : 64.0)));
+    const auto [area, winding] = detail::area_and_winding(
+        [&](double u) {
+          const Eigen::Vector3d L = orbit(u * tau);
+          return std::make_pair(L, Eigen::Vector3d(tau * L.cross(inverse * L)));
+        },
+        l, panels);
+    s.area = area;
+    s.twists = winding / detail::two_pi;
+    // Orientation by reconstruction: R(t) = P R_y(phi(t)) G(L(t)), P = R0 G(L0)^t, and
+    // phi = dynamic phase - A / l^2 (Cabrera in the area's gauge; orientation.hpp).
+    const Eigen::Matrix3d P = rotation_of(q0) * somersault_gauge(L0).transpose();
+    const double phi = s.dynamic_phase - s.area / (l * l);
+    const Eigen::Matrix3d R = P * Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitY()).toRotationMatrix() * somersault_gauge(s.end);
+    s.end_orientation = quaternion_of(R);
+    if (s.end_orientation.dot(q0) < 0) s.end_orientation = -s.end_orientation;
+    s.rhs_calls = 0;
+    detail::finish_summary(s, body, stage, l);
+    return s;
+  }
+
+  const StageDynamics rhs(body, stage.schedule(), l);
+  const ode::Options<MotionState> integration = detail::integration_options(options, l);
+  const ode::Result<MotionState> result =
+      ode::integrate(rhs, 0.0, detail::start_state(L0, q0), s.duration, integration, observer);
+  if (result.status != ode::Status::success) {
+    throw std::runtime_error(std::string(fn) + ": the integration of stage '" + stage.code() + "' failed (" +
+                             ode::to_string(result.status) + " at t = " + detail::format_value(result.t) + ")");
+  }
+  const MotionState& y = result.y;
+  s.end = y.segment<3>(motion::L);
+  s.end_orientation = y.segment<4>(motion::q).normalized();
+  s.dynamic_phase = y[motion::phase] / l;
+  s.energy = s.duration > 0 ? y[motion::phase] / (2 * s.duration) : energy(body.inertia(stage.start_shape()), L0);
+  s.area = y[motion::area];
+  s.twists = y[motion::winding] / detail::two_pi;
+  s.rhs_calls = result.rhs_calls;
+  detail::finish_summary(s, body, stage, l);
+  return s;
+}
+
+/// A sequence of stages and its totals.
+struct SequenceSummary {
+  std::vector<StageSummary> stages;
+  double duration = 0, dynamic_phase = 0, area = 0, somersaults = 0, twists = 0;
+  long rhs_calls = 0;
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();
+  Eigen::Vector4d end_orientation = Eigen::Vector4d::UnitX();
+};
+
+/// Run the stages one after the other, each from where the last ended.
+inline SequenceSummary run_sequence(const Body& body, const std::vector<Stage>& stages, const Eigen::Vector3d& L0,
+                                    const Eigen::Vector4d& q0, const RunOptions& options = {}) {
+  SequenceSummary total;
+  Eigen::Vector3d L = L0;
+  Eigen::Vector4d q = q0;
+  for (const Stage& stage : stages) {
+    StageSummary s = run_stage(body, stage, L, q, options);
+    L = s.end;
+    q = s.end_orientation;
+    total.duration += s.duration;
+    total.dynamic_phase += s.dynamic_phase;
+    total.area += s.area;
+    total.somersaults += s.somersaults;
+    total.twists += s.twists;
+    total.rhs_calls += s.rhs_calls;
+    total.stages.push_back(std::move(s));
+  }
+  total.end = L;
+  total.end_orientation = q;
+  return total;
+}
+
+/// The motion sampled at given times (seconds from the sequence's start, ascending): L, q, the
+/// shape, Omega, and the index of the stage (at a stage boundary, the later stage; after a kick).
+struct Trajectory {
+  std::vector<double> time;
+  std::vector<Eigen::Vector3d> momentum;
+  std::vector<Eigen::Vector4d> orientation;
+  std::vector<Shape> shape;
+  std::vector<Eigen::Vector3d> angular_velocity;
+  std::vector<int> stage;
+};
+
+inline Trajectory sample_sequence(const Body& body, const std::vector<Stage>& stages, const Eigen::Vector3d& L0,
+                                  const Eigen::Vector4d& q0, const std::vector<double>& times,
+                                  const RunOptions& options = {}) {
+  const char* fn = "sample_sequence";
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    detail::require_finite(fn, "times", times[k]);
+    detail::require(k == 0 || times[k] >= times[k - 1], fn, "times must be ascending");
+    detail::require(times[k] >= 0, fn, "times must be >= 0 (seconds from the start of the sequence)");
+  }
+  RunOptions integrated = options;
+  integrated.exact_rigid = false;  // dense output comes from the integration
+  Trajectory out;
+  std::size_t next = 0;
+  double offset = 0;
+  Eigen::Vector3d L = L0;
+  Eigen::Vector4d q = q0;
+  const double l = L0.norm();
+  const auto record = [&](double t, const MotionState& y, int index, const Stage& stage, double local) {
+    const Eigen::Vector3d Lt = y.segment<3>(motion::L);
+    const ShapeSchedule& schedule = stage.schedule();
+    const StageDynamics rhs(body, schedule, l);
+    out.time.push_back(t);
+    out.momentum.push_back(Lt);
+    out.orientation.push_back(y.segment<4>(motion::q).normalized());
+    out.shape.push_back(stage.kind() == StageKind::kick ? stage.end_shape() : schedule(local).angle);
+    out.angular_velocity.push_back(stage.kind() == StageKind::kick ? Eigen::Vector3d(rhs.angular_velocity(0, Lt))
+                                                                   : rhs.angular_velocity(local, Lt));
+    out.stage.push_back(index);
+  };
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    const Stage& stage = stages[i];
+    StageSummary s;
+    if (stage.kind() == StageKind::kick) {
+      s = run_stage(body, stage, L, q, integrated);
+    } else {
+      s = run_stage(body, stage, L, q, integrated, [&](const ode::DenseSegment<MotionState>& segment) {
+        const double stop = offset + segment.t_end();
+        while (next < times.size() && times[next] < stop) {
+          const double local = times[next] - offset;
+          record(times[next], segment(local), static_cast<int>(i), stage, local);
+          ++next;
+        }
+      });
+    }
+    L = s.end;
+    q = s.end_orientation;
+    offset += stage.duration();
+  }
+  // Samples at the very end: the final state.
+  while (!stages.empty() && next < times.size() && times[next] <= offset * (1 + 1e-14)) {
+    const Stage& stage = stages.back();
+    record(times[next], detail::start_state(L, q), static_cast<int>(stages.size() - 1), stage, stage.duration());
+    ++next;
+  }
+  detail::require(next == times.size(), fn, "times run past the end of the sequence (" + detail::format_value(offset) + " s)");
+  return out;
+}
+
+}  // namespace divecore
