@@ -1,97 +1,11 @@
 // divecore._core: the C++ core exposed to Python. Array arguments broadcast like numpy ufuncs;
 // the loops run with the GIL released.
-#include <pybind11/eigen.h>
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
-#include <pybind11/stl.h>
+#include "common.hpp"
 
-#include <divecore/divecore.hpp>
-
-#include <string>
-#include <vector>
-
-namespace py = pybind11;
-using namespace pybind11::literals;
-
-namespace {
-
-using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-/// Arguments broadcast against each other, as contiguous float64 arrays of one shape.
-struct Broadcast {
-  std::vector<Array> arrays;
-  std::vector<py::ssize_t> shape;
-  py::ssize_t size = 1;
-
-  const double* data(std::size_t k) const { return arrays[k].data(); }
-
-  /// An output array of the broadcast shape followed by `trailing`.
-  Array output(std::vector<py::ssize_t> trailing = {}) const {
-    std::vector<py::ssize_t> full = shape;
-    full.insert(full.end(), trailing.begin(), trailing.end());
-    return Array(full);
-  }
-};
-
-Broadcast broadcast(const std::vector<py::object>& args) {
-  py::module_ np = py::module_::import("numpy");
-  py::list converted;
-  for (const auto& a : args) converted.append(np.attr("asarray")(a, "dtype"_a = "float64"));
-  py::tuple together = np.attr("broadcast_arrays")(*converted);
-  Broadcast b;
-  for (auto item : together) b.arrays.push_back(Array::ensure(item));
-  const Array& first = b.arrays.front();
-  b.shape.assign(first.shape(), first.shape() + first.ndim());
-  b.size = first.size();
-  return b;
-}
-
-/// A 0-d result becomes a numpy float64 scalar, like scipy.special's functions.
-py::object scalar_or_array(const Array& a) {
-  if (a.ndim() == 0) return py::module_::import("numpy").attr("float64")(*a.data());
-  return a;
-}
-
-/// Evaluate f(i) -> T for each element with the GIL released.
-template <class F>
-void each(py::ssize_t n, F&& f) {
-  py::gil_scoped_release release;
-  for (py::ssize_t i = 0; i < n; ++i) f(i);
-}
-
-divecore::Shape shape_at(const Broadcast& b, std::size_t first, int dims, py::ssize_t i) {
-  divecore::Shape s(dims);
-  for (int k = 0; k < dims; ++k) s[k] = b.data(first + k)[i];
-  return s;
-}
-
-std::vector<py::object> as_objects(const py::args& args) {
-  std::vector<py::object> v;
-  for (auto a : args) v.push_back(py::reinterpret_borrow<py::object>(a));
-  return v;
-}
-
-void require_arity(const divecore::Body& body, std::size_t got, std::size_t per_coordinate, const char* fn) {
-  const std::size_t want = per_coordinate * body.shape_dimension();
-  if (got != want) {
-    throw py::type_error(std::string(fn) + "() takes " + std::to_string(want) + " array arguments for a body with " +
-                         std::to_string(body.shape_dimension()) + " shape coordinates, got " + std::to_string(got));
-  }
-}
-
-const char* region_name(divecore::Region r) {
-  switch (r) {
-    case divecore::Region::twisting: return "twisting";
-    case divecore::Region::wobbling: return "wobbling";
-    case divecore::Region::separatrix: return "separatrix";
-  }
-  return "";
-}
-
-}  // namespace
+using namespace divecore_bindings;
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "divecore's compiled core: body model, elliptic functions, the rigid body's exact solution";
+  m.doc() = "divecore's compiled core: body model, elliptic functions, the rigid body's exact solution, dynamics";
   m.attr("__version__") = divecore::version();
   m.attr("build_info") = py::dict("eigen_version"_a = divecore::eigen_version(), "eigen_dir"_a = DIVECORE_EIGEN_DIR,
                                   "header_version"_a = DIVECORE_VERSION);
@@ -304,4 +218,6 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("solid_angle", &divecore::RigidOrbit::solid_angle)
       .def_property_readonly("principal_rotation", &divecore::RigidOrbit::principal_rotation)
       .def_property_readonly("principal_moments", &divecore::RigidOrbit::principal_moments);
+
+  bind_dynamics(m);
 }

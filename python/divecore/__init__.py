@@ -4,9 +4,13 @@ from ._core import (
     Body,
     RigidOrbit,
     Segment,
+    SequenceSummary,
+    Stage,
+    StageSummary,
     __version__,
     abduction_inertia,
     abduction_momentum_coefficients,
+    aligned_orientation,
     ellipe,
     ellipf,
     ellipj,
@@ -15,9 +19,12 @@ from ._core import (
     energy,
     period,
     principal_axes,
+    rotation_of,
     rotation_x,
     solid_angle,
+    somersault_angle,
 )
+from .dynamics import Trajectory, run, trajectory
 from .model import ModelSummary, model_summary
 
 __all__ = [
@@ -25,9 +32,14 @@ __all__ = [
     "ModelSummary",
     "RigidOrbit",
     "Segment",
+    "SequenceSummary",
+    "Stage",
+    "StageSummary",
+    "Trajectory",
     "__version__",
     "abduction_inertia",
     "abduction_momentum_coefficients",
+    "aligned_orientation",
     "ellipe",
     "ellipf",
     "ellipj",
@@ -37,6 +49,10 @@ __all__ = [
     "model_summary",
     "period",
     "principal_axes",
+    "rotation_of",
     "rotation_x",
+    "run",
     "solid_angle",
+    "somersault_angle",
+    "trajectory",
 ]

@@ -1,0 +1,169 @@
+// Bindings of stages, schedules, runs and trajectories (shape-changing dynamics).
+#include "common.hpp"
+
+namespace divecore_bindings {
+
+namespace {
+
+divecore::Shape to_shape(const std::vector<double>& v) {
+  divecore::Shape s(static_cast<int>(v.size()));
+  for (std::size_t k = 0; k < v.size(); ++k) s[k] = v[k];
+  return s;
+}
+
+std::vector<double> from_shape(const divecore::Shape& s) { return std::vector<double>(s.data(), s.data() + s.size()); }
+
+divecore::RunOptions run_options(double rtol, double atol, bool exact_rigid, long max_steps) {
+  divecore::RunOptions o;
+  o.rtol = rtol;
+  o.atol = atol;
+  o.exact_rigid = exact_rigid;
+  o.max_steps = max_steps;
+  return o;
+}
+
+py::dict summary_dict(const divecore::StageSummary& s) {
+  return py::dict("code"_a = s.code, "kind"_a = divecore::kind_name(s.kind), "duration"_a = s.duration,
+                  "energy"_a = s.energy, "period"_a = s.period, "area"_a = s.area, "dynamic_phase"_a = s.dynamic_phase,
+                  "somersaults"_a = s.somersaults, "twists"_a = s.twists, "start"_a = s.start, "end"_a = s.end,
+                  "start_energy"_a = s.start_energy, "end_energy"_a = s.end_energy,
+                  "start_orientation"_a = s.start_orientation, "end_orientation"_a = s.end_orientation,
+                  "rhs_calls"_a = s.rhs_calls);
+}
+
+}  // namespace
+
+void bind_dynamics(py::module_& m) {
+  py::class_<divecore::Stage>(m, "Stage", "A stage of a dive: a rest, a move or a kick (sec:513XD, sec:fastkick).")
+      .def_static("rest", &divecore::Stage::rest, "code"_a, "duration"_a,
+                  "Rest in the shape an arm code names (U, D: UU, DU, UD, DD) for `duration` seconds.")
+      .def_static("move", [](const std::string& code, double duration, const std::string& profile) {
+        return divecore::Stage::move(code, duration, divecore::profile_from_name(profile));
+      }, "code"_a, "duration"_a, "profile"_a = "cubic",
+         "The move an arm code names (H raised, L lowered: LU, HL, LH, HU, UL, UH, ...) over `duration` seconds; "
+         "profile 'cubic' (the paper's), 'quintic' or 'linear'.")
+      .def_static("kick", &divecore::Stage::kick, "code"_a, "The impulsive shape change an arm code names (eq:Lkick).")
+      .def_static("rest_at", [](const std::vector<double>& shape, double duration, const std::string& name) {
+        return divecore::Stage::rest_at(to_shape(shape), duration, name);
+      }, "shape"_a, "duration"_a, "name"_a = "rest", "Rest in an arbitrary shape (any body).")
+      .def_static("move_between", [](const std::vector<double>& start, const std::vector<double>& end, double duration,
+                                     const std::string& profile, const std::string& name) {
+        return divecore::Stage::move_between(to_shape(start), to_shape(end), duration, divecore::profile_from_name(profile), name);
+      }, "start"_a, "end"_a, "duration"_a, "profile"_a = "cubic", "name"_a = "move",
+         "Move along the straight shape path start -> end (any body).")
+      .def_static("kick_between", [](const std::vector<double>& start, const std::vector<double>& end, const std::string& name) {
+        return divecore::Stage::kick_between(to_shape(start), to_shape(end), name);
+      }, "start"_a, "end"_a, "name"_a = "kick", "Impulsive shape change along start -> end.")
+      .def_property_readonly("code", &divecore::Stage::code)
+      .def_property_readonly("kind", [](const divecore::Stage& s) { return divecore::kind_name(s.kind()); })
+      .def_property_readonly("duration", &divecore::Stage::duration)
+      .def_property_readonly("profile", [](const divecore::Stage& s) { return divecore::profile_name(s.schedule().profile()); })
+      .def_property_readonly("start_shape", [](const divecore::Stage& s) { return from_shape(s.start_shape()); })
+      .def_property_readonly("end_shape", [](const divecore::Stage& s) { return from_shape(s.end_shape()); })
+      .def("with_duration", &divecore::Stage::with_duration, "duration"_a)
+      .def("reversed", &divecore::Stage::reversed, "The stage run backwards in time.")
+      .def("shape", [](const divecore::Stage& s, py::object t) {
+        const Broadcast b = broadcast({t});
+        const py::ssize_t dims = s.start_shape().size();
+        Array angle = b.output({dims}), rate = b.output({dims});
+        double *a = angle.mutable_data(), *r = rate.mutable_data();
+        each(b.size, [&](py::ssize_t i) {
+          const divecore::ShapeState st = s.schedule()(b.data(0)[i]);
+          for (py::ssize_t k = 0; k < dims; ++k) {
+            a[i * dims + k] = st.angle[k];
+            r[i * dims + k] = s.kind() == divecore::StageKind::kick ? 0.0 : st.rate[k];
+          }
+        });
+        return py::make_tuple(angle, rate);
+      }, "t"_a, "(shape, shape velocity) at times t in [0, duration] of the stage; arrays (..., coordinates).")
+      .def("__repr__", [](const divecore::Stage& s) {
+        return "Stage." + std::string(divecore::kind_name(s.kind())) + "('" + s.code() + "', " +
+               divecore::detail::format_value(s.duration()) + ")";
+      });
+
+  py::class_<divecore::StageSummary>(m, "StageSummary", "What one stage did: tab:513XD's columns and more (SI units).")
+      .def_readonly("code", &divecore::StageSummary::code)
+      .def_property_readonly("kind", [](const divecore::StageSummary& s) { return divecore::kind_name(s.kind); })
+      .def_readonly("duration", &divecore::StageSummary::duration)
+      .def_readonly("energy", &divecore::StageSummary::energy)
+      .def_readonly("period", &divecore::StageSummary::period)
+      .def_readonly("area", &divecore::StageSummary::area)
+      .def_readonly("dynamic_phase", &divecore::StageSummary::dynamic_phase)
+      .def_readonly("somersaults", &divecore::StageSummary::somersaults)
+      .def_readonly("twists", &divecore::StageSummary::twists)
+      .def_readonly("start", &divecore::StageSummary::start)
+      .def_readonly("end", &divecore::StageSummary::end)
+      .def_readonly("start_energy", &divecore::StageSummary::start_energy)
+      .def_readonly("end_energy", &divecore::StageSummary::end_energy)
+      .def_readonly("start_orientation", &divecore::StageSummary::start_orientation)
+      .def_readonly("end_orientation", &divecore::StageSummary::end_orientation)
+      .def_readonly("rhs_calls", &divecore::StageSummary::rhs_calls)
+      .def("to_dict", &summary_dict)
+      .def("__repr__", [](const divecore::StageSummary& s) {
+        return "StageSummary('" + s.code + "', duration=" + divecore::detail::format_value(s.duration) +
+               ", energy=" + divecore::detail::format_value(s.energy) + ", somersaults=" +
+               divecore::detail::format_value(s.somersaults) + ", twists=" + divecore::detail::format_value(s.twists) + ")";
+      });
+
+  py::class_<divecore::SequenceSummary>(m, "SequenceSummary", "A run of stages one after another, and its totals.")
+      .def_readonly("stages", &divecore::SequenceSummary::stages)
+      .def_readonly("duration", &divecore::SequenceSummary::duration)
+      .def_readonly("dynamic_phase", &divecore::SequenceSummary::dynamic_phase)
+      .def_readonly("area", &divecore::SequenceSummary::area)
+      .def_readonly("somersaults", &divecore::SequenceSummary::somersaults)
+      .def_readonly("twists", &divecore::SequenceSummary::twists)
+      .def_readonly("rhs_calls", &divecore::SequenceSummary::rhs_calls)
+      .def_readonly("end", &divecore::SequenceSummary::end)
+      .def_readonly("end_orientation", &divecore::SequenceSummary::end_orientation)
+      .def("to_dict", [](const divecore::SequenceSummary& s) {
+        py::list stages;
+        for (const auto& st : s.stages) stages.append(summary_dict(st));
+        return py::dict("duration"_a = s.duration, "dynamic_phase"_a = s.dynamic_phase, "area"_a = s.area,
+                        "somersaults"_a = s.somersaults, "twists"_a = s.twists, "rhs_calls"_a = s.rhs_calls,
+                        "end"_a = s.end, "end_orientation"_a = s.end_orientation, "stages"_a = stages);
+      })
+      .def("__repr__", [](const divecore::SequenceSummary& s) {
+        return "SequenceSummary(" + std::to_string(s.stages.size()) + " stages, duration=" +
+               divecore::detail::format_value(s.duration) + ", somersaults=" + divecore::detail::format_value(s.somersaults) +
+               ", twists=" + divecore::detail::format_value(s.twists) + ")";
+      });
+
+  m.def("_run_sequence", [](const divecore::Body& body, const std::vector<divecore::Stage>& stages, const Eigen::Vector3d& L0,
+                            const Eigen::Vector4d& q0, double rtol, double atol, bool exact_rigid, long max_steps) {
+    py::gil_scoped_release release;
+    return divecore::run_sequence(body, stages, L0, q0, run_options(rtol, atol, exact_rigid, max_steps));
+  }, "body"_a, "stages"_a, "L0"_a, "q0"_a, "rtol"_a, "atol"_a, "exact_rigid"_a, "max_steps"_a);
+
+  m.def("_sample_sequence", [](const divecore::Body& body, const std::vector<divecore::Stage>& stages,
+                               const Eigen::Vector3d& L0, const Eigen::Vector4d& q0, const std::vector<double>& times,
+                               double rtol, double atol, long max_steps) {
+    divecore::Trajectory path;
+    {
+      py::gil_scoped_release release;
+      path = divecore::sample_sequence(body, stages, L0, q0, times, run_options(rtol, atol, false, max_steps));
+    }
+    const py::ssize_t n = static_cast<py::ssize_t>(path.time.size());
+    const py::ssize_t dims = body.shape_dimension();
+    Array t({n}), L({n, py::ssize_t(3)}), q({n, py::ssize_t(4)}), shape({n, dims}), omega({n, py::ssize_t(3)});
+    py::array_t<int> stage({n});
+    for (py::ssize_t i = 0; i < n; ++i) {
+      t.mutable_data()[i] = path.time[i];
+      for (int k = 0; k < 3; ++k) {
+        L.mutable_data()[3 * i + k] = path.momentum[i][k];
+        omega.mutable_data()[3 * i + k] = path.angular_velocity[i][k];
+      }
+      for (int k = 0; k < 4; ++k) q.mutable_data()[4 * i + k] = path.orientation[i][k];
+      for (py::ssize_t k = 0; k < dims; ++k) shape.mutable_data()[dims * i + k] = path.shape[i][k];
+      stage.mutable_data()[i] = path.stage[i];
+    }
+    return py::dict("t"_a = t, "L"_a = L, "q"_a = q, "shape"_a = shape, "omega"_a = omega, "stage"_a = stage);
+  });
+
+  m.def("aligned_orientation", &divecore::aligned_orientation, "L"_a,
+        "The quaternion q = G(L) with R(q) L = |L| e_y and somersault angle 0 (the default start orientation).");
+  m.def("somersault_angle", &divecore::somersault_angle, "q"_a, "L"_a,
+        "phi in (-pi, pi] with R(q) = R_y(phi) G(L): the somersault about the spatial axis l = |L| e_y.");
+  m.def("rotation_of", &divecore::rotation_of, "q"_a, "R(q) of app:eoo: maps the body frame to space.");
+}
+
+}  // namespace divecore_bindings

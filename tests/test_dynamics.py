@@ -1,0 +1,130 @@
+"""Stages, runs and trajectories from Python (sec:513XD, app:eoo)."""
+
+import math
+
+import numpy as np
+import pytest
+
+import divecore
+from divecore import Stage
+
+L = 100.0
+
+
+def paper_513xd(shape_time=0.25, scale=1.0):
+    # tab:513XD's stage times as printed (3 decimals): tau_1 = tau_9 = 0.220, tau_3 = tau_7 = 0.019,
+    # tau_5 = 0.322, and tau_shape = 0.25 for the moves.
+    return [
+        Stage.rest("UU", 0.220 * scale),
+        Stage.move("LU", shape_time),
+        Stage.rest("DU", 0.019 * scale),
+        Stage.move("HL", shape_time),
+        Stage.rest("UD", 0.322 * scale),
+        Stage.move("LH", shape_time),
+        Stage.rest("DU", 0.019 * scale),
+        Stage.move("HU", shape_time),
+        Stage.rest("UU", 0.220 * scale),
+    ]
+
+
+def test_printed_timings_reproduce_tab_513xd():
+    # With the rounded printed times the dive is not exactly closed, so the comparison is loose:
+    # energies to 0.3 % (the printed tau_3 = 0.019 has 5 % rounding, and E_5 depends on it), the
+    # totals to 0.01 somersault and 0.02 twist.
+    run = divecore.run(paper_513xd())
+    energies = [s.energy for s in run.stages]
+    printed = [242.6, 314.7, 460.0, 732.5, 1801.2, 732.5, 460.0, 314.7, 242.6]
+    np.testing.assert_allclose(energies, printed, rtol=3e-3)
+    np.testing.assert_allclose([s.area / L**2 for s in run.stages], [0, 0.24, 0.07, 2.38, 9.76, 2.38, 0.07, 0.24, 0],
+                               atol=0.02)
+    assert run.duration == pytest.approx(1.8, abs=1e-12)
+    assert run.somersaults == pytest.approx(1.5, abs=0.01)
+    assert run.twists == pytest.approx(5.0, abs=0.02)
+    assert run.area / L**2 == pytest.approx(15.14, abs=0.05)
+    assert run.dynamic_phase == pytest.approx(24.56, abs=0.05)
+
+
+def test_exact_rigid_path_agrees_with_integration():
+    a = divecore.run(paper_513xd(), rtol=1e-12, atol=1e-12)
+    b = divecore.run(paper_513xd(), rtol=1e-12, atol=1e-12, exact_rigid=True)
+    for x, y in zip(a.stages, b.stages):
+        assert x.energy == pytest.approx(y.energy, rel=1e-10)
+        assert x.area == pytest.approx(y.area, rel=1e-9, abs=1e-10 * L**2)  # atol of the area: atol * l^2
+        assert x.twists == pytest.approx(y.twists, abs=1e-9)
+        assert x.somersaults == pytest.approx(y.somersaults, abs=1e-9)
+        np.testing.assert_allclose(x.end, y.end, atol=1e-8 * L)
+    assert b.rhs_calls < a.rhs_calls
+
+
+def test_summary_columns_are_consistent():
+    run = divecore.run(paper_513xd())
+    for s in run.stages:
+        l = np.linalg.norm(s.start)  # |L| of the stage (it drifts with the integration error, ~1e-9)
+        assert s.dynamic_phase == pytest.approx(2 * s.energy * s.duration / l, rel=1e-14)  # eq:averageE
+        assert s.somersaults == pytest.approx((s.dynamic_phase - s.area / l**2) / (2 * math.pi), rel=1e-12)
+        if s.kind == "move":
+            assert s.period == pytest.approx(s.duration / abs(s.twists), rel=1e-12)  # tab:513XD, T_i = tau_i / n_i
+        assert np.linalg.norm(s.end) == pytest.approx(L, rel=1e-8)
+    d = run.to_dict()
+    assert [st["code"] for st in d["stages"]] == ["UU", "LU", "DU", "HL", "UD", "LH", "DU", "HU", "UU"]
+    assert math.isinf(run.stages[0].period)  # pure somersault: T = infinity (tab:513XD)
+
+
+def test_scaling_law():
+    # NOTES.md: the same l * tau_shape gives the same dive in scaled time.
+    a = divecore.run(paper_513xd(0.25, 1.0), l=100.0, rtol=1e-12, atol=1e-12)
+    b = divecore.run(paper_513xd(0.125, 0.5), l=200.0, rtol=1e-12, atol=1e-12)
+    for x, y in zip(a.stages, b.stages):
+        assert x.energy / 100**2 == pytest.approx(y.energy / 200**2, rel=1e-9)
+        assert x.area / 100**2 == pytest.approx(y.area / 200**2, rel=1e-9, abs=1e-12)
+        assert x.twists == pytest.approx(y.twists, abs=1e-9)
+
+
+def test_kick_stage_and_profiles():
+    start = divecore.RigidOrbit(divecore.Body.frohlich().inertia(0, math.pi),
+                                divecore.rotation_x(-0.147) @ [0, L, 0])(0.17)
+    kick = divecore.run([Stage.kick("HL")], start).stages[0]
+    assert kick.kind == "kick" and kick.duration == 0
+    assert kick.end_energy / L**2 == pytest.approx(0.1835, rel=3e-3)  # tab:9stage: E_5 = 0.1835 l^2 near T_3 / 2
+    for profile in ["cubic", "quintic", "linear"]:
+        move = divecore.run([Stage.move("HL", 1e-5, profile)], start, rtol=1e-12, atol=1e-12).stages[0]
+        np.testing.assert_allclose(move.end, kick.end, atol=1e-3 * L)
+    s = Stage.move("HL", 0.25, "quintic")
+    angle, rate = s.shape(np.array([0.0, 0.125, 0.25]))
+    np.testing.assert_allclose(angle[1], [math.pi / 2, math.pi / 2])
+    np.testing.assert_allclose(rate[[0, 2]], 0, atol=1e-12)
+
+
+def test_trajectory():
+    stages = paper_513xd()
+    traj = divecore.trajectory(stages, samples=181)
+    assert traj.t.shape == (181,) and traj.L.shape == (181, 3) and traj.q.shape == (181, 4)
+    assert traj.shape.shape == (181, 2) and traj.omega.shape == (181, 3)
+    # |L| holds to the integration error (rtol = 1e-10 over 1.8 s of dive: ~2e-9).
+    np.testing.assert_allclose(np.linalg.norm(traj.L, axis=1), L, rtol=1e-8)
+    np.testing.assert_allclose(np.linalg.norm(traj.q, axis=1), 1, rtol=1e-9)
+    assert traj.stage[0] == 0 and traj.stage[-1] == 8 and np.all(np.diff(traj.stage) >= 0)
+    # l = R(q) L is the fixed spatial momentum (0, l, 0).
+    spatial = np.array([divecore.rotation_of(q) @ x for q, x in zip(traj.q, traj.L)])
+    np.testing.assert_allclose(spatial, np.tile([0, L, 0], (181, 1)), atol=1e-7 * L)
+    run = divecore.run(stages)
+    np.testing.assert_allclose(traj.L[-1], run.end, atol=1e-8 * L)
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="duration"):
+        Stage.rest("UU", -0.1)
+    with pytest.raises(ValueError, match="moves use H or L"):
+        Stage.move("UU", 0.25)
+    with pytest.raises(ValueError, match="profile"):
+        Stage.move("HL", 0.25, "sigmoid")
+    with pytest.raises(ValueError, match="arm code"):
+        Stage.rest("XY", 1.0)
+    with pytest.raises(ValueError, match="rtol"):
+        divecore.run([Stage.rest("UU", 1.0)], rtol=-1.0)
+    with pytest.raises(ValueError, match="L0"):
+        divecore.run([Stage.rest("UU", 1.0)], [1.0, 2.0])
+    with pytest.raises(ValueError, match="ascending"):
+        divecore.trajectory([Stage.rest("UU", 1.0)], [0.5, 0.1])
+    with pytest.raises(ValueError, match="past the end"):
+        divecore.trajectory([Stage.rest("UU", 1.0)], [0.5, 2.0])
