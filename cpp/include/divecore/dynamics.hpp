@@ -27,7 +27,8 @@ struct RunOptions {
   double atol = 1e-10;
   long max_steps = 1000000;  ///< most steps per stage
   /// Rest stages from the exact solution (RigidOrbit) instead of integration: L, E, the phases and
-  /// the orientation exactly; the area and the winding by Gauss-Legendre quadrature.
+  /// the orientation exactly; the area and the winding by Gauss-Legendre quadrature. Rests whose
+  /// exact representation is ill-conditioned (near the separatrix or the body z axis) are integrated.
   bool exact_rigid = false;
 };
 
@@ -130,6 +131,17 @@ std::pair<double, double> area_and_winding(const Path& path, double l, int panel
   return {area, winding};
 }
 
+/// Whether the exact solution represents the orbit well: at rest at a pole, or with 1 - m above
+/// 1e-6 (near the separatrix the (m, u0) representation amplifies rounding by ~1 / sqrt(1 - m),
+/// and a point within rounding of the pure somersault cannot be told from the separatrix), and
+/// away from the body z axis, where the area's gauge is singular.
+inline bool well_conditioned(const RigidOrbit& orbit) {
+  if (orbit.resting()) return true;
+  if (orbit.region() == Region::separatrix || orbit.parameter() > 1 - 1e-6) return false;
+  const Eigen::Vector3d L0 = orbit(0);
+  return std::hypot(L0.x(), L0.y()) > 1e-6 * orbit.momentum();
+}
+
 }  // namespace detail
 
 /// Run one stage from L0 with orientation q0 (R(q0) maps the body frame to space). A rest or a
@@ -171,7 +183,9 @@ StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector
     return s;
   }
 
-  if (stage.kind() == StageKind::rest && options.exact_rigid) {
+  const bool exact = stage.kind() == StageKind::rest && options.exact_rigid &&
+                     detail::well_conditioned(RigidOrbit(body.inertia(stage.start_shape()), L0));
+  if (exact) {
     const Eigen::Matrix3d inertia = body.inertia(stage.start_shape());
     const RigidOrbit orbit(inertia, L0);
     const Eigen::Matrix3d inverse = inertia.inverse();

@@ -90,9 +90,20 @@ class RigidOrbit {
         resting_ = true;
         sign_ = L.y() > 0 ? 1 : -1;
       } else {
-        // L_x = s1 a_x sech, L_y = s2 l tanh, L_z = -s1 s2 a_z sech: s1 from L_x, s2 from L_z.
-        sign_ = L.x() >= 0 ? 1 : -1;
-        sign2_ = (L.z() > 0) == (sign_ > 0) ? -1 : 1;
+        // L_x = s1 a_x sech, L_y = s2 l tanh, L_z = -s1 s2 a_z sech: s1 from L_x, s2 from L_z. A
+        // point with L_x = 0 or L_z = 0 lies between the branches (on no separatrix exactly): take
+        // the one leaving the pole (0, +-l, 0) forward in time, s2 = -sign(L_y), as the flow does.
+        const int leaving = L.y() >= 0 ? -1 : 1;
+        if (L.z() == 0) {
+          sign_ = L.x() > 0 ? 1 : -1;
+          sign2_ = leaving;
+        } else if (L.x() == 0) {
+          sign2_ = leaving;
+          sign_ = L.z() > 0 ? -sign2_ : sign2_;
+        } else {
+          sign_ = L.x() > 0 ? 1 : -1;
+          sign2_ = (L.z() > 0) == (sign_ > 0) ? -1 : 1;
+        }
         const double sech = (std::abs(L.x()) + std::abs(L.z())) / (amplitude_.x() + amplitude_.z());
         phase0_ = std::asinh(sign2_ * (L.y() / l_) / sech);
       }
