@@ -159,6 +159,62 @@ void bind_dynamics(py::module_& m) {
     return py::dict("t"_a = t, "L"_a = L, "q"_a = q, "shape"_a = shape, "omega"_a = omega, "stage"_a = stage);
   });
 
+  py::register_exception<divecore::DiveImpossible>(m, "DiveImpossible", PyExc_ValueError);
+  py::class_<divecore::Dive>(m, "Dive", "A constructed 9-stage dive with realistic moves (sec:513XD).")
+      .def_readonly("stages", &divecore::Dive::stages)
+      .def_readonly("summary", &divecore::Dive::summary)
+      .def_readonly("period3", &divecore::Dive::period3)
+      .def_readonly("period5", &divecore::Dive::period5)
+      .def_readonly("energy3", &divecore::Dive::energy3)
+      .def_readonly("energy5", &divecore::Dive::energy5)
+      .def_readonly("tau3", &divecore::Dive::tau3)
+      .def_readonly("tau5", &divecore::Dive::tau5)
+      .def_readonly("tau1", &divecore::Dive::tau1)
+      .def_readonly("whole_periods5", &divecore::Dive::whole_periods5)
+      .def_readonly("somersault_error", &divecore::Dive::somersault_error)
+      .def_readonly("return_error", &divecore::Dive::return_error)
+      .def_readonly("twist_error", &divecore::Dive::twist_error)
+      .def_property_readonly("somersaults", [](const divecore::Dive& d) { return d.request.somersaults; })
+      .def_property_readonly("twists", [](const divecore::Dive& d) { return d.request.twists; })
+      .def_property_readonly("l", [](const divecore::Dive& d) { return d.request.l; })
+      .def_property_readonly("shape_time", [](const divecore::Dive& d) { return d.request.shape_time; })
+      .def_property_readonly("profile", [](const divecore::Dive& d) { return divecore::profile_name(d.request.profile); });
+  const auto request = [](double somersaults, int twists, double l, double shape_time, const std::string& profile,
+                          double rtol, double atol, int scan_points) {
+    divecore::DiveRequest r;
+    r.somersaults = somersaults;
+    r.twists = twists;
+    r.l = l;
+    r.shape_time = shape_time;
+    r.profile = divecore::profile_from_name(profile);
+    r.rtol = rtol;
+    r.atol = atol;
+    r.scan_points = scan_points;
+    return r;
+  };
+  m.def("_build_nine_stage", [request](const divecore::Body& body, double somersaults, int twists, double l, double shape_time,
+                                       const std::string& profile, double rtol, double atol, int scan_points) {
+    const divecore::DiveRequest r = request(somersaults, twists, l, shape_time, profile, rtol, atol, scan_points);
+    py::gil_scoped_release release;
+    return divecore::build_nine_stage(body, r);
+  });
+  m.def("_build_five_stage", [request](const divecore::Body& body, double somersaults, int twists, double l, double shape_time,
+                                       const std::string& profile, double rtol, double atol, int scan_points) {
+    const divecore::DiveRequest r = request(somersaults, twists, l, shape_time, profile, rtol, atol, scan_points);
+    py::gil_scoped_release release;
+    return divecore::build_five_stage(body, r);
+  });
+
+  m.def("_kick_timing_energies", [](const divecore::Body& body, const Eigen::Vector3d& L0, const divecore::Stage& rest,
+                                    const std::vector<double>& taus, const divecore::Stage& move, double rtol, double atol) {
+    std::vector<double> out;
+    {
+      py::gil_scoped_release release;
+      out = divecore::kick_timing_energies(body, L0, rest, taus, move, run_options(rtol, atol, true, 1000000));
+    }
+    return Array(static_cast<py::ssize_t>(out.size()), out.data());
+  });
+
   m.def("aligned_orientation", &divecore::aligned_orientation, "L"_a,
         "The quaternion q = G(L) with R(q) L = |L| e_y and somersault angle 0 (the default start orientation).");
   m.def("somersault_angle", &divecore::somersault_angle, "q"_a, "L"_a,

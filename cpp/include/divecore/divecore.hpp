@@ -3,6 +3,7 @@
 
 #include "abduction.hpp"
 #include "body.hpp"
+#include "construction.hpp"
 #include "dynamics.hpp"
 #include "elliptic.hpp"
 #include "elliptic_f.hpp"
@@ -11,6 +12,7 @@
 #include "ode_dense.hpp"
 #include "ode_integrate.hpp"
 #include "ode_stepper.hpp"
+#include "optimize.hpp"
 #include "orientation.hpp"
 #include "precondition.hpp"
 #include "principal_axes.hpp"

@@ -1,0 +1,284 @@
+/// @file construction.hpp The realistic 9-stage twisting somersault of sec:513XD for any m, n, l and shape time.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "body.hpp"
+#include "dynamics.hpp"
+#include "elliptic.hpp"
+#include "optimize.hpp"
+#include "rigid_orbit.hpp"
+#include "stage.hpp"
+
+namespace divecore {
+
+/// What to build: m somersaults and n twists at angular momentum l with moves of tau_shape seconds.
+struct DiveRequest {
+  double somersaults = 1.5;  ///< m > 0
+  int twists = 5;            ///< n >= 1, whole
+  double l = 100;            ///< kg m^2 / s, > 0
+  double shape_time = 0.25;  ///< tau_shape of every move, s, > 0
+  Profile profile = Profile::cubic;
+  double rtol = 1e-10, atol = 1e-10;  ///< integration tolerances of the moves
+  int scan_points = 64;               ///< samples of E_5(tau_3) over one period before refining
+};
+
+/// A request the mechanism cannot satisfy; what() says why in words a coach understands.
+class DiveImpossible : public std::domain_error {
+ public:
+  using std::domain_error::domain_error;
+};
+
+/// The constructed dive: its stages, their summaries and the numbers the construction chose.
+struct Dive {
+  DiveRequest request;
+  std::vector<Stage> stages;
+  SequenceSummary summary;
+  double period3 = 0;        ///< T_3 of the DU orbit after the LU move
+  double period5 = 0;        ///< T_5 of the UD orbit after the HL move
+  double energy3 = 0;        ///< E_3
+  double energy5 = 0;        ///< E_5, the maximum of E_5(tau_3) (fig:E5slow)
+  double tau3 = 0, tau5 = 0, tau1 = 0;  ///< tau_7 = tau_3 and tau_9 = tau_1 by symmetry
+  int whole_periods5 = 0;    ///< k with tau_5 = (k + fraction) T_5
+  double somersault_error = 0;  ///< |sum m_i - m|
+  double return_error = 0;      ///< |L_end - (0, l, 0)| / l
+  double twist_error = 0;       ///< |sum n_i - n|
+};
+
+namespace detail {
+
+/// The energy after `move` (in its end shape) when it starts from L.
+inline double energy_after_move(const Body& body, const Stage& move, const Eigen::Vector3d& L, const RunOptions& o) {
+  const StageSummary s = run_stage(body, move, L, Eigen::Vector4d(1, 0, 0, 0), o);
+  return s.end_energy;
+}
+
+/// The global maximum over one period of f on [0, T): scan, then refine the best samples.
+template <class F>
+std::pair<double, double> global_maximum(F&& f, double T, int points) {
+  std::vector<double> values(points);
+  for (int k = 0; k < points; ++k) values[k] = f(T * k / points);
+  double best_t = 0, best = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < points; ++k) {
+    const double prev = values[(k + points - 1) % points], next = values[(k + 1) % points];
+    if (values[k] >= prev && values[k] >= next) {  // a local maximum of the samples: refine it
+      const auto [t, v] = minimize([&](double t) { return -f(t); }, T * (k - 1.0) / points, T * (k + 1.0) / points,
+                                   1e-10 * T);
+      if (-v > best) best = -v, best_t = t;
+    }
+  }
+  best_t = std::fmod(best_t + T, T);
+  return {best_t, best};
+}
+
+inline std::string seconds(double t) {
+  std::ostringstream os;
+  os.precision(3);
+  os << std::fixed << t << " s";
+  return os.str();
+}
+
+inline void validate(const char* fn, const DiveRequest& request) {
+  require_finite(fn, "somersaults", request.somersaults);
+  require_finite(fn, "l", request.l);
+  require_finite(fn, "shape_time", request.shape_time);
+  require(request.somersaults > 0, fn, "somersaults = " + format_value(request.somersaults) + " is outside (0, inf)");
+  require(request.twists >= 1, fn, "twists = " + std::to_string(request.twists) + " is outside [1, inf)");
+  require(request.l > 0, fn, "l = " + format_value(request.l) + " is outside (0, inf)");
+  require(request.shape_time > 0, fn, "shape_time = " + format_value(request.shape_time) + " is outside (0, inf)");
+  require(request.scan_points >= 8, fn, "scan_points must be at least 8");
+}
+
+/// Times t > 0 in a rigid twisting stage where L_x = s a_x cn(omega (t + c)) = 0, i.e.
+/// omega (t + c) = (2 j + 1) K: middle(j) for whole j, with the smallest positive at j = first.
+struct LxZeros {
+  double quarter = 0, shift = 0;  // T / 4 and c
+  int first = 0;
+  double operator()(int j) const { return (2 * j + 1) * quarter - shift; }
+  explicit LxZeros(const RigidOrbit& orbit)
+      : quarter(ellipk(orbit.parameter()) / orbit.frequency()), shift(orbit.phase_shift()) {
+    while ((*this)(first) <= 0) ++first;
+    while ((*this)(first - 1) > 0) --first;
+  }
+};
+
+/// Summary checks: somersaults to 1e-9, the return to (0, l, 0) and whole twists to the tolerance.
+inline void check_dive(const char* fn, Dive& dive) {
+  const DiveRequest& request = dive.request;
+  const double l = request.l;
+  dive.somersault_error = std::abs(dive.summary.somersaults - request.somersaults);
+  dive.return_error = (dive.summary.end - Eigen::Vector3d(0, l, 0)).norm() / l;
+  dive.twist_error = std::abs(dive.summary.twists - request.twists);
+  const double tolerance = 1e3 * std::max(request.rtol, request.atol);
+  if (dive.somersault_error > 1e-9 || dive.return_error > tolerance || dive.twist_error > tolerance) {
+    throw std::runtime_error(std::string(fn) + ": the constructed dive fails its checks (somersault error " +
+                             format_value(dive.somersault_error) + ", return error " + format_value(dive.return_error) +
+                             ", twist error " + format_value(dive.twist_error) + ")");
+  }
+}
+
+/// tau_1 = tau_9 from eq:slowkickphi, given the somersaults of the middle stages.
+inline double pure_somersault_time(const Body& body, const DiveRequest& request, double middle_somersaults) {
+  const double l = request.l;
+  const double e1 = energy(body.inertia(arm_path("UU").from), Eigen::Vector3d(0, l, 0));
+  const double tau1 = l * 2 * 3.14159265358979323846 * (request.somersaults - middle_somersaults) / (4 * e1);
+  if (tau1 < 0) {
+    std::ostringstream why;
+    why.precision(3);
+    why << request.somersaults << " somersaults are fewer than the twisting part of this dive already turns ("
+        << middle_somersaults << "): the time in pure somersault would be negative (tau_1 = " << seconds(tau1) << ")";
+    throw DiveImpossible(why.str());
+  }
+  return tau1;
+}
+
+}  // namespace detail
+
+/// The energy after a rest of tau in `rest` (exact rigid orbit from L0) followed by `move`, for
+/// each tau: E_5(tau_3) of fig:E5slow (rest DU from L_3(0), move HL), E_7(tau_5) of fig:E7slow
+/// (rest UD from L_5(0), move LH), E_9(tau_7) (rest DU from L_7(0), move HU).
+inline std::vector<double> kick_timing_energies(const Body& body, const Eigen::Vector3d& L0, const Stage& rest,
+                                                const std::vector<double>& taus, const Stage& move,
+                                                const RunOptions& options) {
+  const char* fn = "kick_timing_energies";
+  detail::require(rest.kind() == StageKind::rest, fn, "the first stage must be a rest");
+  detail::require(move.kind() != StageKind::rest, fn, "the second stage must be a move or a kick");
+  const RigidOrbit orbit(body.inertia(rest.start_shape()), L0);
+  std::vector<double> out(taus.size());
+  for (std::size_t k = 0; k < taus.size(); ++k) {
+    detail::require_finite(fn, "tau", taus[k]);
+    detail::require_in(taus[k] >= 0, fn, "tau", taus[k], "[0, inf)");
+    out[k] = detail::energy_after_move(body, move, orbit(taus[k]), options);
+  }
+  return out;
+}
+
+/// The 9-stage dive of fig:9stage with realistic moves (sec:513XD): UU, LU, DU, HL, UD, LH, DU,
+/// HU, UU. tau_3 maximises E_5 (fig:E5slow); tau_5 makes the dive symmetric in time (L_x = 0 at
+/// the middle of stage 5), which gives E_7 = E_3 (the tangency of fig:E7slow) and, with tau_7 =
+/// tau_3, E_9 = E_1 and the return to (0, l, 0); tau_5 spans k + fraction periods T_5 with k chosen
+/// for n twists; tau_1 = tau_9 from the somersault condition eq:slowkickphi. Rests use the exact
+/// solution. The result is checked: somersaults to 1e-9, the end state at (0, l, 0), whole twists.
+/// Throws DiveImpossible when no such dive exists, std::invalid_argument for bad arguments.
+inline Dive build_nine_stage(const Body& body, const DiveRequest& request) {
+  const char* fn = "build_nine_stage";
+  detail::validate(fn, request);
+  Dive dive;
+  dive.request = request;
+  const double l = request.l, tau_s = request.shape_time;
+  RunOptions moves;
+  moves.rtol = request.rtol;
+  moves.atol = request.atol;
+  moves.exact_rigid = true;
+  const Eigen::Vector3d somersault(0, l, 0);
+  const Eigen::Vector4d identity(1, 0, 0, 0);
+  const Stage lu = Stage::move("LU", tau_s, request.profile), hl = Stage::move("HL", tau_s, request.profile);
+  const Stage lh = Stage::move("LH", tau_s, request.profile), hu = Stage::move("HU", tau_s, request.profile);
+
+  // Stage 2: LU from the pure somersault; stage 3 on the DU orbit through L_3(0).
+  const StageSummary s2 = run_stage(body, lu, somersault, identity, moves);
+  const Eigen::Matrix3d du = body.inertia(lu.end_shape()), ud = body.inertia(hl.end_shape());
+  const RigidOrbit orbit3(du, s2.end);
+  if (orbit3.region() != Region::twisting) {
+    throw DiveImpossible("the LU move does not start a twist at l * tau_shape = " + detail::format_value(l * tau_s) +
+                         " (the orbit after it is " + (orbit3.region() == Region::wobbling ? "wobbling" : "on the separatrix") + ")");
+  }
+  dive.energy3 = orbit3.energy();
+  dive.period3 = orbit3.period();
+
+  // Stage 3's time: the global maximum of E_5(tau_3) over one period (fig:E5slow).
+  const auto e5 = [&](double tau3) { return detail::energy_after_move(body, hl, orbit3(tau3), moves); };
+  const auto [tau3, energy5] = detail::global_maximum(e5, dive.period3, request.scan_points);
+  dive.tau3 = tau3;
+  dive.energy5 = energy5;
+  const StageSummary s4 = run_stage(body, hl, orbit3(tau3), identity, moves);
+  const RigidOrbit orbit5(ud, s4.end);
+  if (orbit5.region() != Region::twisting) {
+    throw DiveImpossible("even the best timing of the HL move leaves the twisting region at l * tau_shape = " +
+                         detail::format_value(l * tau_s) + ": the diver would wobble instead of twist");
+  }
+  dive.period5 = orbit5.period();
+
+  // Stage 5's time: L_x = 0 at its middle, where L_x = s a_x cn(omega (t + c)) vanishes:
+  // omega (t + c) = (2 j + 1) K. Each j adds T_5 / 2 to the middle, T_5 and one twist to tau_5.
+  const detail::LxZeros middle_of(orbit5);
+  int j = middle_of.first;
+  const auto build = [&](int index, double tau1) {
+    return std::vector<Stage>{Stage::rest("UU", tau1), lu, Stage::rest("DU", tau3), hl, Stage::rest("UD", 2 * middle_of(index)),
+                              lh, Stage::rest("DU", tau3), hu, Stage::rest("UU", tau1)};
+  };
+  const SequenceSummary first = run_sequence(body, build(j, 0), somersault, identity, moves);
+  const int fewest = static_cast<int>(std::lround(first.twists));
+  if (request.twists < fewest) {
+    throw DiveImpossible(std::to_string(request.twists) + " twist" + (request.twists == 1 ? " is" : "s are") +
+                         " fewer than this mechanism gives at l * tau_shape = " + detail::format_value(l * tau_s) +
+                         ": the arm moves alone already make " + std::to_string(fewest) + " twists (use the 5-stage dive)");
+  }
+  j += request.twists - fewest;
+  dive.whole_periods5 = static_cast<int>(std::floor(2 * middle_of(j) / dive.period5));
+
+  // tau_1 = tau_9 from eq:slowkickphi: 2 pi m = sum of dynamic phases - A / l^2.
+  const SequenceSummary middle = run_sequence(body, build(j, 0), somersault, identity, moves);
+  const double tau1 = detail::pure_somersault_time(body, request, middle.somersaults);
+  dive.tau1 = tau1;
+  dive.stages = build(j, tau1);
+  dive.tau5 = dive.stages[4].duration();
+  dive.summary = run_sequence(body, dive.stages, somersault, identity, moves);
+
+  detail::check_dive(fn, dive);
+  return dive;
+}
+
+/// The 5-stage dive of fig:5stage with realistic moves: UU, LU, DU, HU, UU. tau_3 makes the dive
+/// symmetric in time (L_x = 0 at the middle of stage 3), k whole periods T_3 for n twists; tau_1 =
+/// tau_5 from the somersault condition. Checked and thrown like build_nine_stage.
+inline Dive build_five_stage(const Body& body, const DiveRequest& request) {
+  const char* fn = "build_five_stage";
+  detail::validate(fn, request);
+  Dive dive;
+  dive.request = request;
+  const double l = request.l, tau_s = request.shape_time;
+  RunOptions moves;
+  moves.rtol = request.rtol;
+  moves.atol = request.atol;
+  moves.exact_rigid = true;
+  const Eigen::Vector3d somersault(0, l, 0);
+  const Eigen::Vector4d identity(1, 0, 0, 0);
+  const Stage lu = Stage::move("LU", tau_s, request.profile), hu = Stage::move("HU", tau_s, request.profile);
+  const StageSummary s2 = run_stage(body, lu, somersault, identity, moves);
+  const RigidOrbit orbit3(body.inertia(lu.end_shape()), s2.end);
+  if (orbit3.region() != Region::twisting) {
+    throw DiveImpossible("the LU move does not start a twist at l * tau_shape = " + detail::format_value(l * tau_s));
+  }
+  dive.energy3 = orbit3.energy();
+  dive.period3 = orbit3.period();
+  const detail::LxZeros middle_of(orbit3);
+  const auto build = [&](int index, double tau1) {
+    return std::vector<Stage>{Stage::rest("UU", tau1), lu, Stage::rest("DU", 2 * middle_of(index)), hu,
+                              Stage::rest("UU", tau1)};
+  };
+  int j = middle_of.first;
+  const SequenceSummary first = run_sequence(body, build(j, 0), somersault, identity, moves);
+  const int fewest = static_cast<int>(std::lround(first.twists));
+  if (request.twists < fewest) {
+    throw DiveImpossible(std::to_string(request.twists) + " twist" + (request.twists == 1 ? " is" : "s are") +
+                         " fewer than the 5-stage mechanism gives at l * tau_shape = " + detail::format_value(l * tau_s) +
+                         ": its arm moves alone already make " + std::to_string(fewest));
+  }
+  j += request.twists - fewest;
+  const SequenceSummary middle = run_sequence(body, build(j, 0), somersault, identity, moves);
+  dive.tau1 = detail::pure_somersault_time(body, request, middle.somersaults);
+  dive.stages = build(j, dive.tau1);
+  dive.tau3 = dive.stages[2].duration();
+  dive.whole_periods5 = static_cast<int>(std::floor(dive.tau3 / dive.period3));
+  dive.summary = run_sequence(body, dive.stages, somersault, identity, moves);
+  detail::check_dive(fn, dive);
+  return dive;
+}
+
+}  // namespace divecore

@@ -1,0 +1,86 @@
+/// @file optimize.hpp One-dimensional minimisation (Brent) and root bracketing for the dive constructions.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "precondition.hpp"
+
+namespace divecore::detail {
+
+/// Brent's method: a local minimum of f on [a, b] by golden sections and parabolic steps, to
+/// |x - x*| <= tolerance (absolute). Returns (x, f(x)).
+template <class F>
+std::pair<double, double> minimize(F&& f, double a, double b, double tolerance, int max_iterations = 200) {
+  const double golden = 0.3819660112501051;  // (3 - sqrt 5) / 2
+  double x = a + golden * (b - a), w = x, v = x;
+  double fx = f(x), fw = fx, fv = fx;
+  double d = 0, e = 0;
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+    const double m = 0.5 * (a + b);
+    const double tol1 = tolerance + 1e-15 * std::abs(x), tol2 = 2 * tol1;
+    if (std::abs(x - m) <= tol2 - 0.5 * (b - a)) break;
+    bool golden_step = true;
+    if (std::abs(e) > tol1) {
+      // Parabola through (v, fv), (w, fw), (x, fx).
+      double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw), p = (x - v) * q - (x - w) * r;
+      q = 2 * (q - r);
+      if (q > 0) p = -p;
+      q = std::abs(q);
+      const double previous = e;
+      e = d;
+      if (std::abs(p) < std::abs(0.5 * q * previous) && p > q * (a - x) && p < q * (b - x)) {
+        d = p / q;
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = x < m ? tol1 : -tol1;
+        golden_step = false;
+      }
+    }
+    if (golden_step) {
+      e = (x < m ? b : a) - x;
+      d = golden * e;
+    }
+    const double u = std::abs(d) >= tol1 ? x + d : x + (d > 0 ? tol1 : -tol1);
+    const double fu = f(u);
+    if (fu <= fx) {
+      (u < x ? b : a) = x;
+      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
+    } else {
+      (u < x ? a : b) = u;
+      if (fu <= fw || w == x) {
+        v = w, fv = fw, w = u, fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u, fv = fu;
+      }
+    }
+  }
+  return {x, fx};
+}
+
+/// A root of g on [a, b] with g(a), g(b) of opposite signs, by bisection safeguarding the
+/// secant (Illinois) step, to |b - a| <= tolerance.
+template <class G>
+double find_root(G&& g, double a, double b, double tolerance, int max_iterations = 200) {
+  double ga = g(a), gb = g(b);
+  require(ga * gb <= 0, "find_root", "the bracket does not change sign");
+  int side = 0;
+  for (int iteration = 0; iteration < max_iterations && std::abs(b - a) > tolerance; ++iteration) {
+    double c = (a * gb - b * ga) / (gb - ga);
+    if (!(c > std::min(a, b) && c < std::max(a, b))) c = 0.5 * (a + b);
+    const double gc = g(c);
+    if (gc == 0) return c;
+    if ((gc > 0) == (gb > 0)) {
+      b = c, gb = gc;
+      if (side == -1) ga /= 2;
+      side = -1;
+    } else {
+      a = c, ga = gc;
+      if (side == 1) gb /= 2;
+      side = 1;
+    }
+  }
+  return std::abs(ga) < std::abs(gb) ? a : b;
+}
+
+}  // namespace divecore::detail
