@@ -24,29 +24,41 @@ from ._core import (
     solid_angle,
     somersault_angle,
 )
+from .dives import DiveImpossible, DiveResult, build_dive, kick_timing_energies
 from .dynamics import Trajectory, run, trajectory
+from .fina import FinaCode, dive_from_code, parse_code
 from .model import ModelSummary, model_summary
+from .tables import Column, Table
 
 __all__ = [
     "Body",
+    "Column",
+    "DiveImpossible",
+    "DiveResult",
+    "FinaCode",
     "ModelSummary",
     "RigidOrbit",
     "Segment",
     "SequenceSummary",
     "Stage",
     "StageSummary",
+    "Table",
     "Trajectory",
     "__version__",
     "abduction_inertia",
     "abduction_momentum_coefficients",
     "aligned_orientation",
+    "build_dive",
+    "dive_from_code",
     "ellipe",
     "ellipf",
     "ellipj",
     "ellipk",
     "ellippi",
     "energy",
+    "kick_timing_energies",
     "model_summary",
+    "parse_code",
     "period",
     "principal_axes",
     "rotation_of",

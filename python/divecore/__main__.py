@@ -6,23 +6,114 @@ import argparse
 import sys
 
 from . import __version__
-from .model import model_summary
+
+FORMATS = ["text", "markdown", "csv", "json"]
+
+
+def _positive(kind):
+    def parse(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a {'whole ' if kind is int else ''}number") from None
+        if not value > 0 or value != value or value == float("inf"):
+            raise argparse.ArgumentTypeError(f"{text} is outside (0, inf)")
+        return value
+
+    return parse
 
 
 def _model(args: argparse.Namespace) -> str:
+    from .model import model_summary
+
     summary = model_summary()
     return summary.to_json() if args.format == "json" else summary.to_text()
 
 
+def _dive(args: argparse.Namespace) -> str:
+    from .dives import build_dive
+    from .fina import dive_from_code
+
+    options = dict(profile=args.profile, mechanism=args.mechanism, rtol=args.rtol, atol=args.rtol)
+    if args.code is not None:
+        if args.somersaults is not None or args.twists is not None:
+            raise ValueError("give either a dive code or --somersaults/--twists, not both")
+        result = dive_from_code(args.code, args.l, args.shape_time, **options)
+    else:
+        somersaults = 1.5 if args.somersaults is None else args.somersaults
+        twists = 5 if args.twists is None else args.twists
+        result = build_dive(somersaults, twists, args.l, args.shape_time, **options)
+    return result.format(args.format)
+
+
+def _table(args: argparse.Namespace) -> str:
+    from . import kick_model
+
+    m = 1.5 if args.somersaults is None else args.somersaults
+    n = 5 if args.twists is None else args.twists
+    if args.name == "five-stage":
+        table = kick_model.five_stage(m, n, l=args.l)
+    elif args.name == "nine-stage":
+        table = kick_model.nine_stage(m, n, l=args.l)
+    else:
+        if args.somersaults is not None or args.twists is not None:
+            raise ValueError("the som2twi table takes no --somersaults or --twists (it has no choice of them)")
+        table = kick_model.som2twi(l=args.l)
+    return table.format(args.format)
+
+
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one line on stderr (exit status 2), no usage dump."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="divecore", description="Geometric mechanics of twisting somersaults.")
-    parser.add_argument("--version", action="version", version=f"divecore {__version__}")
-    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    model = commands.add_parser(
-        "model", help="print the body model's I_s, J_t, p, X, Y and a_0..a_7 (kg m^2, rad)"
+    parser = _Parser(
+        prog="divecore",
+        description="Geometric mechanics of twisting somersaults (Tong & Dullin, 513XD). SI units throughout.",
     )
+    parser.add_argument("--version", action="version", version=f"divecore {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
+
+    model = commands.add_parser("model", help="the body model's I_s, J_t, p, X, Y and a_0..a_7 (kg m^2, rad)")
     model.add_argument("--format", choices=["text", "json"], default="text", help="output format (default: text)")
     model.set_defaults(run=_model)
+
+    dive = commands.add_parser(
+        "dive",
+        help="build a twisting somersault with realistic arm moves and print its table (tab:513XD)",
+        description="Build a dive by FINA code (e.g. 513XD) or by --somersaults and --twists, with realistic "
+        "arm moves, and print tab:513XD's columns: energy E_i (J), period T_i (s), time tau_i (s), area A_i/l^2, "
+        "dynamic phase 2 E_i tau_i / l (rad), somersaults m_i and twists n_i.",
+    )
+    dive.add_argument("code", nargs="?", help="FINA code of a forward twisting dive in free position, e.g. 513XD")
+    dive.add_argument("--somersaults", type=_positive(float), help="somersaults m (default 1.5)")
+    dive.add_argument("--twists", type=_positive(int), help="whole twists n (default 5)")
+    dive.add_argument("--l", type=_positive(float), default=100.0, help="angular momentum l in kg m^2/s (default 100)")
+    dive.add_argument("--shape-time", type=_positive(float), default=0.25,
+                      help="duration tau_shape of each arm move in s (default 0.25)")
+    dive.add_argument("--profile", choices=["cubic", "quintic", "linear"], default="cubic",
+                      help="arm motion profile of each move (default: cubic, the paper's)")
+    dive.add_argument("--mechanism", choices=["auto", "nine-stage", "five-stage"], default="auto",
+                      help="9-stage (fig:9stage), 5-stage (fig:5stage) or auto (9-stage where it exists)")
+    dive.add_argument("--rtol", type=_positive(float), default=1e-10, help="integration tolerance (default 1e-10)")
+    dive.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
+    dive.set_defaults(run=_dive)
+
+    table = commands.add_parser(
+        "table",
+        help="a kick-model table of the paper: five-stage (tab:5stage), nine-stage (tab:9stage), som2twi",
+        description="The paper's kick-model tables (impulsive shape changes): energies in J, periods and times in s, "
+        "rates in rad/s.",
+    )
+    table.add_argument("name", choices=["five-stage", "nine-stage", "som2twi"], help="which table")
+    table.add_argument("--somersaults", type=_positive(float), help="somersaults m (default 1.5)")
+    table.add_argument("--twists", type=_positive(int), help="twists n (default 5)")
+    table.add_argument("--l", type=_positive(float), default=100.0, help="angular momentum l in kg m^2/s (default 100)")
+    table.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
+    table.set_defaults(run=_table)
     return parser
 
 
@@ -30,9 +121,13 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         print(args.run(args))
-    except (ValueError, TypeError) as error:
-        print(f"divecore: error: {error}", file=sys.stderr)
-        return 2
+    except (ValueError, TypeError, RuntimeError) as error:
+        message = str(error).splitlines()[0] if str(error) else type(error).__name__
+        print(f"divecore: error: {message}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("divecore: interrupted", file=sys.stderr)
+        return 130
     return 0
 
 

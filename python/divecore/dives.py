@@ -1,0 +1,238 @@
+"""Whole dives with realistic arm moves (sec:513XD): the 9-stage construction for any m, n, l, tau_shape."""
+
+from __future__ import annotations
+
+import json
+import math
+from typing import Any
+
+from . import _core
+from ._core import Body, DiveImpossible
+from .tables import Column, Table
+
+__all__ = ["DiveImpossible", "DiveResult", "build_dive", "kick_timing_energies"]
+
+_SHAPES = {"UU": "UU", "DU": "DU", "UD": "UD", "DD": "DD"}
+
+_COLUMNS = [
+    Column("stage", "Stage", format="d"),
+    Column("shape", "Shape"),
+    Column("energy", "E_i", "J", ".1f"),
+    Column("period", "T_i", "s", ".3f"),
+    Column("time", "tau_i", "s", ".3f"),
+    Column("area_l2", "A_i/l^2", "", ".2f"),
+    Column("dynamic_phase", "2E_i tau_i/l", "rad", ".2f"),
+    Column("somersaults", "m_i", "", ".2f"),
+    Column("twists", "n_i", "", ".2f"),
+]
+
+
+class DiveResult:
+    """A constructed dive: the stages, their summaries (tab:513XD's columns) and the construction's
+    choices (tau_3 at the maximum of E_5, tau_5 for the symmetric return, tau_1 = tau_9 from the
+    somersault condition eq:slowkickphi), with the checks the construction passed."""
+
+    def __init__(self, dive: _core.Dive, name: str | None = None):
+        self._dive = dive
+        self.name = name
+
+    # The request.
+    somersaults = property(lambda self: self._dive.somersaults, doc="m, the somersaults asked for")
+    twists = property(lambda self: self._dive.twists, doc="n, the twists asked for")
+    l = property(lambda self: self._dive.l, doc="angular momentum l, kg m^2/s")  # noqa: E741
+    shape_time = property(lambda self: self._dive.shape_time, doc="tau_shape of every move, s")
+    mechanism = property(lambda self: "nine-stage" if len(self._dive.stages) == 9 else "five-stage",
+                         doc="'nine-stage' (fig:9stage) or 'five-stage' (fig:5stage)")
+
+    # What the construction chose and found.
+    stages = property(lambda self: self._dive.stages, doc="the nine Stage objects")
+    summaries = property(lambda self: list(self._dive.summary.stages), doc="a StageSummary per stage")
+    summary = property(lambda self: self._dive.summary, doc="the SequenceSummary with the totals")
+    total_time = property(lambda self: self._dive.summary.duration, doc="airborne time, s")
+    total_area = property(lambda self: self._dive.summary.area, doc="A = sum of A_i (fig:areas)")
+    tau3 = property(lambda self: self._dive.tau3, doc="time in stage 3 (= tau_7), s: the maximum of E_5 (fig:E5slow)")
+    tau5 = property(lambda self: self._dive.tau5, doc="time in stage 5, s (fig:E7slow)")
+    tau1 = property(lambda self: self._dive.tau1, doc="time in stage 1 (= tau_9), s")
+    period3 = property(lambda self: self._dive.period3, doc="T_3, s")
+    period5 = property(lambda self: self._dive.period5, doc="T_5, s")
+    energy3 = property(lambda self: self._dive.energy3, doc="E_3, J")
+    energy5 = property(lambda self: self._dive.energy5, doc="E_5 = max E_5(tau_3), J")
+    whole_periods5 = property(lambda self: self._dive.whole_periods5, doc="k: tau_5 = (k + fraction) T_5")
+    checks = property(
+        lambda self: {
+            "somersault_error": self._dive.somersault_error,
+            "return_error": self._dive.return_error,
+            "twist_error": self._dive.twist_error,
+        },
+        doc="|sum m_i - m|, |L_end - (0, l, 0)| / l and |sum n_i - n| of the constructed dive",
+    )
+
+    @property
+    def areas(self) -> dict[str, float]:
+        """fig:areas: A_2 .. A_8 (A_6 = A_4, A_7 = A_3, A_8 = A_2 by symmetry)."""
+        return {f"A{k + 1}": s.area for k, s in enumerate(self.summaries) if 1 <= k <= 7}
+
+    def rows(self) -> list[dict[str, Any]]:
+        l2 = self.l**2
+        out = []
+        for k, s in enumerate(self.summaries):
+            out.append(
+                {
+                    "stage": k + 1,
+                    "shape": s.code,
+                    "energy": s.energy,
+                    "period": s.period,
+                    "time": s.duration,
+                    "area": s.area,
+                    "area_l2": s.area / l2,
+                    "dynamic_phase": s.dynamic_phase,
+                    "somersaults": s.somersaults,
+                    "twists": s.twists,
+                }
+            )
+        return out
+
+    def table(self) -> Table:
+        """tab:513XD for this dive."""
+        s = self.summary
+        title = (
+            f"{self.name + ': ' if self.name else ''}{self.somersaults:g} somersaults, {self.twists} twist{'' if self.twists == 1 else 's'}, "
+            f"l = {self.l:g} kg m^2/s, tau_shape = {self.shape_time:g} s"
+        )
+        totals = {
+            "stage": "sum:",
+            "time": s.duration,
+            "area_l2": s.area / self.l**2,
+            "dynamic_phase": s.dynamic_phase,
+            "somersaults": s.somersaults,
+            "twists": s.twists,
+        }
+        if self.mechanism == "nine-stage":
+            choice = (
+                f"tau_3 = tau_7 = {self.tau3:.4f} s = {self.tau3 / self.period3:.4f} T_3 (maximum E_5 = {self.energy5:.2f}); "
+                f"tau_5 = {self.tau5:.4f} s = ({self.whole_periods5} + "
+                f"{self.tau5 / self.period5 - self.whole_periods5:.4f}) T_5; tau_1 = tau_9 = {self.tau1:.4f} s."
+            )
+        else:
+            choice = (
+                f"tau_3 = {self.tau3:.4f} s = ({self.whole_periods5} + "
+                f"{self.tau3 / self.period3 - self.whole_periods5:.4f}) T_3; tau_1 = tau_5 = {self.tau1:.4f} s."
+            )
+        notes = [
+            choice,
+            f"{s.dynamic_phase:.2f} - {s.area / self.l**2:.2f} = 2 pi x {s.somersaults:.2f} somersaults; "
+            f"T_i of a move is tau_i / n_i.",
+        ]
+        meta = {"l": self.l, "shape_time": self.shape_time, "somersaults": self.somersaults, "twists": self.twists}
+        return Table(title, _COLUMNS, self.rows(), totals=totals, meta=meta, notes=notes)
+
+    def to_dict(self) -> dict[str, Any]:
+        """SI units; `area` is A_i (not divided by l^2); `period` is None where infinite."""
+
+        def finite(x: float):
+            return x if math.isfinite(x) else None
+
+        stages = [
+            {key: (finite(r[key]) if key == "period" else r[key]) for key in
+             ("stage", "shape", "energy", "period", "time", "area", "dynamic_phase", "somersaults", "twists")}
+            for r in self.rows()
+        ]
+        return {
+            "name": self.name,
+            "mechanism": self.mechanism,
+            "l": self.l,
+            "shape_time": self.shape_time,
+            "somersaults": self.somersaults,
+            "twists": self.twists,
+            "total_time": self.total_time,
+            "total_area": self.total_area,
+            "total_dynamic_phase": self.summary.dynamic_phase,
+            "tau3": self.tau3,
+            "tau5": self.tau5,
+            "tau1": self.tau1,
+            "period3": self.period3,
+            "period5": self.period5,
+            "energy5": self.energy5,
+            "checks": self.checks,
+            "stages": stages,
+        }
+
+    def to_json(self, indent: int | None = 2) -> str:
+        return json.dumps(self.to_dict(), indent=indent)
+
+    def to_text(self) -> str:
+        return self.table().to_text()
+
+    def to_markdown(self) -> str:
+        return self.table().to_markdown()
+
+    def to_csv(self) -> str:
+        return self.table().to_csv()
+
+    def format(self, kind: str) -> str:
+        """'text', 'markdown', 'csv' or 'json'."""
+        if kind == "json":
+            return self.to_json()
+        return self.table().format(kind)
+
+    def __str__(self) -> str:
+        return self.to_text()
+
+    def __repr__(self) -> str:
+        return (f"DiveResult({self.somersaults:g} somersaults, {self.twists} twists, l={self.l:g}, "
+                f"shape_time={self.shape_time:g}, total_time={self.total_time:.4f})")
+
+
+def build_dive(
+    somersaults: float = 1.5,
+    twists: int = 5,
+    l: float = 100.0,  # noqa: E741
+    shape_time: float = 0.25,
+    *,
+    body: Body | None = None,
+    profile: str = "cubic",
+    rtol: float = 1e-10,
+    atol: float = 1e-10,
+    scan_points: int = 64,
+    mechanism: str = "auto",
+    name: str | None = None,
+) -> DiveResult:
+    """The twisting somersault of m somersaults and n twists at angular momentum l (kg m^2/s) with
+    realistic arm moves of `shape_time` seconds (cubic by default, NOTES.md).
+
+    mechanism: 'nine-stage' (fig:9stage, the 513XD's: UU LU DU HL UD LH DU HU UU), 'five-stage'
+    (fig:5stage: UU LU DU HU UU) or 'auto' (nine-stage where it exists, else five-stage).
+    Raises DiveImpossible (a ValueError) with the reason when the mechanism cannot give the dive
+    (too few twists for this l * tau_shape, too few somersaults for the twists, no twisting orbit).
+    """
+    if mechanism not in ("auto", "nine-stage", "five-stage"):
+        raise ValueError(f"mechanism = {mechanism!r} is not one of auto, nine-stage, five-stage")
+    if isinstance(twists, float):
+        if not twists.is_integer():
+            raise ValueError(f"twists = {twists} must be a whole number (the dive returns to pure somersault)")
+        twists = int(twists)
+    body = Body.frohlich() if body is None else body
+    arguments = (body, float(somersaults), int(twists), float(l), float(shape_time), profile, rtol, atol, scan_points)
+    if mechanism == "five-stage":
+        return DiveResult(_core._build_five_stage(*arguments), name)
+    try:
+        return DiveResult(_core._build_nine_stage(*arguments), name)
+    except DiveImpossible as nine:
+        if mechanism == "nine-stage" or "fewer than this mechanism gives" not in str(nine):
+            raise
+        return DiveResult(_core._build_five_stage(*arguments), name)
+
+
+def kick_timing_energies(L0, rest: str, taus, move: str, shape_time: float = 0.25, *, body: Body | None = None,
+                         profile: str = "cubic", rtol: float = 1e-10, atol: float = 1e-10):
+    """The energy after resting tau (each of `taus`, s) in shape `rest` from L0, then the move `move`
+    over `shape_time` seconds: E_5(tau_3) of fig:E5slow is kick_timing_energies(L3_0, "DU", taus, "HL");
+    E_7(tau_5) of fig:E7slow is kick_timing_energies(L5_0, "UD", taus, "LH"). Returns an array shaped
+    like `taus`."""
+    import numpy as np
+
+    body = Body.frohlich() if body is None else body
+    taus = np.asarray(taus, dtype=float)
+    flat = _core._kick_timing_energies(body, np.asarray(L0, dtype=float), _core.Stage.rest(rest, 0.0),
+                                       taus.ravel().tolist(), _core.Stage.move(move, shape_time, profile), rtol, atol)
+    return flat.reshape(taus.shape)

@@ -1,0 +1,85 @@
+"""FINA dive codes (e.g. 513XD, 5137D, 5152B): parse them, and build the dives the model can do."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from ._core import Body, DiveImpossible
+
+__all__ = ["FinaCode", "dive_from_code", "parse_code"]
+
+GROUPS = {"1": "forward", "2": "back", "3": "reverse", "4": "inward", "5": "twisting", "6": "armstand"}
+DIRECTIONS = {"1": "forward", "2": "back", "3": "reverse", "4": "inward"}
+POSITIONS = {"A": "straight", "B": "pike", "C": "tuck", "D": "free"}
+
+
+@dataclass(frozen=True)
+class FinaCode:
+    """A parsed FINA code. For group 5 (twisting): 5, the direction digit, half somersaults, half
+    twists (a digit, or X for 10), the position letter: 513XD = forward, 3 half somersaults,
+    10 half twists, free position."""
+
+    code: str
+    group: str
+    direction: str
+    half_somersaults: int
+    half_twists: int
+    position: str
+
+    @property
+    def somersaults(self) -> float:
+        return self.half_somersaults / 2
+
+    @property
+    def twists(self) -> float:
+        return self.half_twists / 2
+
+    def describe(self) -> str:
+        return (f"{self.code}: {self.direction} {self.somersaults:g} somersaults with {self.twists:g} twists, "
+                f"{self.position} position")
+
+
+_CODE = re.compile(r"^5([1-4])([1-9])([0-9X])([A-D])$")
+
+
+def parse_code(code: str) -> FinaCode:
+    """Parse a twisting dive code (group 5: 5 + direction + half somersaults + half twists + position)."""
+    if not isinstance(code, str):
+        raise TypeError(f"code must be a string such as '513XD', got {type(code).__name__}")
+    text = code.strip().upper()
+    match = _CODE.match(text)
+    if match is None:
+        if text[:1] in GROUPS and text[:1] != "5":
+            raise ValueError(f"dive code {code!r} is group {text[0]} ({GROUPS[text[0]]}): divecore builds twisting "
+                             f"dives, group 5 (codes like 513XD)")
+        raise ValueError(f"dive code {code!r} is not a FINA twisting dive code: expected 5, a direction 1-4, half "
+                         f"somersaults 1-9, half twists 0-9 or X (10) and a position A-D, e.g. 513XD")
+    direction, somersaults, twists, position = match.groups()
+    return FinaCode(text, "twisting", DIRECTIONS[direction], int(somersaults), 10 if twists == "X" else int(twists),
+                    POSITIONS[position])
+
+
+def dive_from_code(code: str, l: float = 100.0, shape_time: float = 0.25, *, body: Body | None = None, **options):
+    """Build the dive a FINA code names, where the paper's mechanism covers it: forward twisting
+    somersaults in the free position with a whole number of twists. Other codes raise
+    DiveImpossible naming the part of the code the model cannot do yet, and why."""
+    from .dives import build_dive
+
+    fina = parse_code(code)
+    if fina.direction != "forward":
+        raise DiveImpossible(f"{fina.code}: the {fina.direction} direction is not built yet: the paper's construction "
+                             f"(sec:513XD) is a forward twisting somersault, group 51")
+    if fina.position != "free":
+        why = {
+            "straight": "the arms move during the dive, which FINA calls the free position (D)",
+            "pike": "a pike needs hip joints, which the three-segment model (trunk and two arms) does not have",
+            "tuck": "a tuck needs hip and knee joints, which the three-segment model (trunk and two arms) does not have",
+        }[fina.position]
+        raise DiveImpossible(f"{fina.code}: the {fina.position} position ({fina.code[-1]}) is not built: {why}")
+    if fina.half_twists == 0:
+        raise DiveImpossible(f"{fina.code}: no twist: that is not a twisting dive for this mechanism")
+    if fina.half_twists % 2:
+        raise DiveImpossible(f"{fina.code}: {fina.twists:g} twists end facing the other way (L = (0, -l, 0)); the "
+                             f"construction returns to the take-off state and builds whole twists only")
+    return build_dive(fina.somersaults, fina.half_twists // 2, l, shape_time, body=body, name=fina.code, **options)
