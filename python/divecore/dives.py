@@ -64,7 +64,8 @@ class DiveResult:
             "return_error": self._dive.return_error,
             "twist_error": self._dive.twist_error,
         },
-        doc="|sum m_i - m|, |L_end - (0, l, 0)| / l and |sum n_i - n| of the constructed dive",
+        doc="|sum m_i - m|, and where the final pure somersault starts |L - (0, l, 0)| / l and "
+        "|sum n_i - n| (that rest sits at an unstable equilibrium and amplifies any deviation)",
     )
 
     @property

@@ -46,8 +46,8 @@ struct Dive {
   double tau3 = 0, tau5 = 0, tau1 = 0;  ///< tau_7 = tau_3 and tau_9 = tau_1 by symmetry
   int whole_periods5 = 0;    ///< k with tau_5 = (k + fraction) T_5
   double somersault_error = 0;  ///< |sum m_i - m|
-  double return_error = 0;      ///< |L_end - (0, l, 0)| / l
-  double twist_error = 0;       ///< |sum n_i - n|
+  double return_error = 0;      ///< |L - (0, l, 0)| / l where the final pure somersault starts
+  double twist_error = 0;       ///< |sum n_i - n| up to the final pure somersault
 };
 
 namespace detail {
@@ -107,13 +107,17 @@ struct LxZeros {
   }
 };
 
-/// Summary checks: somersaults to 1e-9, the return to (0, l, 0) and whole twists to the tolerance.
+/// Summary checks: somersaults to 1e-9; the state entering the final rest back at (0, l, 0) and the
+/// twists whole, to the integration tolerance. (Checked where the final pure somersault starts: that
+/// rest sits at an unstable equilibrium and amplifies any deviation by exp(omega tau_1), as it would
+/// a real diver's.)
 inline void check_dive(const char* fn, Dive& dive) {
   const DiveRequest& request = dive.request;
   const double l = request.l;
+  const StageSummary& last = dive.summary.stages.back();
   dive.somersault_error = std::abs(dive.summary.somersaults - request.somersaults);
-  dive.return_error = (dive.summary.end - Eigen::Vector3d(0, l, 0)).norm() / l;
-  dive.twist_error = std::abs(dive.summary.twists - request.twists);
+  dive.return_error = (last.start - Eigen::Vector3d(0, l, 0)).norm() / l;
+  dive.twist_error = std::abs(dive.summary.twists - last.twists - request.twists);
   const double tolerance = 1e3 * std::max(request.rtol, request.atol);
   if (dive.somersault_error > 1e-9 || dive.return_error > tolerance || dive.twist_error > tolerance) {
     throw std::runtime_error(std::string(fn) + ": the constructed dive fails its checks (somersault error " +
