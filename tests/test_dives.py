@@ -176,3 +176,11 @@ def test_json_keys(dive):
     assert set(stage) >= {"stage", "shape", "energy", "period", "time", "area", "dynamic_phase", "somersaults", "twists"}
     assert stage["period"] is None and d["stages"][4]["period"] > 0
     assert d["stages"][4]["area"] == pytest.approx(dive.summaries[4].area)  # A_i, not divided by l^2
+
+
+def test_twists_must_be_a_whole_number_type():
+    with pytest.raises(TypeError, match="twists"):
+        divecore.build_dive(1.5, "5")
+    with pytest.raises(TypeError, match="twists"):
+        divecore.build_dive(1.5, True)
+    assert divecore.build_dive(1.5, 5.0).twists == 5

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import numbers
 from typing import Any
 
 from . import _core
@@ -208,10 +209,11 @@ def build_dive(
     """
     if mechanism not in ("auto", "nine-stage", "five-stage"):
         raise ValueError(f"mechanism = {mechanism!r} is not one of auto, nine-stage, five-stage")
-    if isinstance(twists, float):
-        if not twists.is_integer():
-            raise ValueError(f"twists = {twists} must be a whole number (the dive returns to pure somersault)")
-        twists = int(twists)
+    if isinstance(twists, bool) or not isinstance(twists, numbers.Real):
+        raise TypeError(f"twists must be a whole number, got {type(twists).__name__}")
+    if not float(twists).is_integer():
+        raise ValueError(f"twists = {twists} must be a whole number (the dive returns to pure somersault)")
+    twists = int(twists)
     body = Body.frohlich() if body is None else body
     arguments = (body, float(somersaults), int(twists), float(l), float(shape_time), profile, rtol, atol, scan_points)
     if mechanism == "five-stage":

@@ -6,6 +6,7 @@ import csv
 import io
 import json
 import math
+import numbers
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -25,7 +26,8 @@ class Column:
     def show(self, value: Any) -> str:
         if value is None:
             return "-"
-        if isinstance(value, float):
+        if isinstance(value, numbers.Real) and not isinstance(value, numbers.Integral):
+            value = float(value)
             if math.isinf(value):
                 return "inf" if value > 0 else "-inf"
             return format(value, self.format)
@@ -71,7 +73,7 @@ class Table:
         return [row.get(key) for row in self.rows]
 
     def to_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {"title": self.title, **_plain(self.meta)}
+        out: dict[str, Any] = {**_plain(self.meta), "title": self.title}
         out["columns"] = [{"key": c.key, "heading": c.heading, "unit": c.unit} for c in self.columns]
         out["rows"] = [_plain(dict(r)) for r in self.rows]
         if self.totals is not None:

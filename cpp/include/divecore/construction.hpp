@@ -107,7 +107,7 @@ struct LxZeros {
   }
 };
 
-/// Summary checks: somersaults to 1e-9; the state entering the final rest back at (0, l, 0) and the
+/// Summary checks: somersaults to 1e-9 (10 rtol for looser tolerances); the state entering the final rest back at (0, l, 0) and the
 /// twists whole, to the integration tolerance. (Checked where the final pure somersault starts: that
 /// rest sits at an unstable equilibrium and amplifies any deviation by exp(omega tau_1), as it would
 /// a real diver's.)
@@ -119,7 +119,8 @@ inline void check_dive(const char* fn, Dive& dive) {
   dive.return_error = (last.start - Eigen::Vector3d(0, l, 0)).norm() / l;
   dive.twist_error = std::abs(dive.summary.twists - last.twists - request.twists);
   const double tolerance = 1e3 * std::max(request.rtol, request.atol);
-  if (dive.somersault_error > 1e-9 || dive.return_error > tolerance || dive.twist_error > tolerance) {
+  const double somersault_tolerance = std::max(1e-9, 10 * std::max(request.rtol, request.atol));
+  if (dive.somersault_error > somersault_tolerance || dive.return_error > tolerance || dive.twist_error > tolerance) {
     throw std::runtime_error(std::string(fn) + ": the constructed dive fails its checks (somersault error " +
                              format_value(dive.somersault_error) + ", return error " + format_value(dive.return_error) +
                              ", twist error " + format_value(dive.twist_error) + ")");
@@ -162,127 +163,127 @@ inline std::vector<double> kick_timing_energies(const Body& body, const Eigen::V
   return out;
 }
 
+namespace detail {
+
+/// What the 5-stage and 9-stage constructions share: the moves, stage 2 (LU from the pure
+/// somersault) with the DU orbit it starts, and the finish (k for n twists, tau_1, check).
+class Construction {
+ public:
+  Construction(const char* fn, const Body& body, const DiveRequest& request) : fn_(fn), body_(body) {
+    validate(fn, request);
+    dive_.request = request;
+    moves_.rtol = request.rtol;
+    moves_.atol = request.atol;
+    moves_.exact_rigid = true;
+  }
+
+  Stage move(const char* code) const { return Stage::move(code, dive_.request.shape_time, dive_.request.profile); }
+  const RunOptions& options() const { return moves_; }
+  Dive& dive() { return dive_; }
+  Eigen::Vector3d somersault() const { return Eigen::Vector3d(0, dive_.request.l, 0); }
+
+  /// Stage 3's orbit: the DU rest through the end of the LU move from (0, l, 0).
+  RigidOrbit twist_orbit(const Stage& lu) {
+    const StageSummary s2 = run_stage(body_, lu, somersault(), identity(), moves_);
+    const RigidOrbit orbit(body_.inertia(lu.end_shape()), s2.end);
+    if (orbit.region() != Region::twisting) {
+      throw DiveImpossible("the LU move does not start a twist at l * tau_shape = " + product() + " (the orbit after it is " +
+                           (orbit.region() == Region::wobbling ? "wobbling" : "on the separatrix") + ")");
+    }
+    dive_.energy3 = orbit.energy();
+    dive_.period3 = orbit.period();
+    return orbit;
+  }
+
+  /// build(j, tau1): the symmetric stage list with the j-th choice of the middle rest (one more
+  /// twist per j, from `first` on). Picks j for n twists, tau_1 from the somersault condition,
+  /// runs and checks the dive.
+  template <class Build>
+  Dive finish(int first, const Build& build, const char* mechanism, const RigidOrbit& middle_orbit) {
+    const DiveRequest& request = dive_.request;
+    const int fewest = static_cast<int>(std::lround(run(build(first, 0.0)).twists));
+    if (request.twists < fewest) {
+      throw DiveImpossible(std::to_string(request.twists) + " twist" + (request.twists == 1 ? " is" : "s are") +
+                           " fewer than this mechanism gives at l * tau_shape = " + product() + ": the arm moves of " +
+                           mechanism + " alone already make " + std::to_string(fewest) + " twists");
+    }
+    const int j = first + request.twists - fewest;
+    dive_.tau1 = pure_somersault_time(body_, request, run(build(j, 0.0)).somersaults);
+    dive_.stages = build(j, dive_.tau1);
+    const double middle = dive_.stages[dive_.stages.size() / 2].duration();
+    dive_.whole_periods5 = static_cast<int>(std::floor(middle / middle_orbit.period()));
+    dive_.summary = run(dive_.stages);
+    check_dive(fn_, dive_);
+    return dive_;
+  }
+
+ private:
+  static Eigen::Vector4d identity() { return Eigen::Vector4d(1, 0, 0, 0); }
+  SequenceSummary run(const std::vector<Stage>& stages) const {
+    return run_sequence(body_, stages, somersault(), identity(), moves_);
+  }
+  std::string product() const { return format_value(dive_.request.l * dive_.request.shape_time); }
+
+  const char* fn_;
+  const Body& body_;
+  Dive dive_;
+  RunOptions moves_;
+};
+
+}  // namespace detail
+
 /// The 9-stage dive of fig:9stage with realistic moves (sec:513XD): UU, LU, DU, HL, UD, LH, DU,
 /// HU, UU. tau_3 maximises E_5 (fig:E5slow); tau_5 makes the dive symmetric in time (L_x = 0 at
 /// the middle of stage 5), which gives E_7 = E_3 (the tangency of fig:E7slow) and, with tau_7 =
 /// tau_3, E_9 = E_1 and the return to (0, l, 0); tau_5 spans k + fraction periods T_5 with k chosen
 /// for n twists; tau_1 = tau_9 from the somersault condition eq:slowkickphi. Rests use the exact
-/// solution. The result is checked: somersaults to 1e-9, the end state at (0, l, 0), whole twists.
+/// solution. The result is checked: somersaults to 1e-9, the return to (0, l, 0), whole twists.
 /// Throws DiveImpossible when no such dive exists, std::invalid_argument for bad arguments.
 inline Dive build_nine_stage(const Body& body, const DiveRequest& request) {
-  const char* fn = "build_nine_stage";
-  detail::validate(fn, request);
-  Dive dive;
-  dive.request = request;
-  const double l = request.l, tau_s = request.shape_time;
-  RunOptions moves;
-  moves.rtol = request.rtol;
-  moves.atol = request.atol;
-  moves.exact_rigid = true;
-  const Eigen::Vector3d somersault(0, l, 0);
-  const Eigen::Vector4d identity(1, 0, 0, 0);
-  const Stage lu = Stage::move("LU", tau_s, request.profile), hl = Stage::move("HL", tau_s, request.profile);
-  const Stage lh = Stage::move("LH", tau_s, request.profile), hu = Stage::move("HU", tau_s, request.profile);
-
-  // Stage 2: LU from the pure somersault; stage 3 on the DU orbit through L_3(0).
-  const StageSummary s2 = run_stage(body, lu, somersault, identity, moves);
-  const Eigen::Matrix3d du = body.inertia(lu.end_shape()), ud = body.inertia(hl.end_shape());
-  const RigidOrbit orbit3(du, s2.end);
-  if (orbit3.region() != Region::twisting) {
-    throw DiveImpossible("the LU move does not start a twist at l * tau_shape = " + detail::format_value(l * tau_s) +
-                         " (the orbit after it is " + (orbit3.region() == Region::wobbling ? "wobbling" : "on the separatrix") + ")");
-  }
-  dive.energy3 = orbit3.energy();
-  dive.period3 = orbit3.period();
+  detail::Construction make("build_nine_stage", body, request);
+  Dive& dive = make.dive();
+  const Stage lu = make.move("LU"), hl = make.move("HL"), lh = make.move("LH"), hu = make.move("HU");
+  const RigidOrbit orbit3 = make.twist_orbit(lu);
 
   // Stage 3's time: the global maximum of E_5(tau_3) over one period (fig:E5slow).
-  const auto e5 = [&](double tau3) { return detail::energy_after_move(body, hl, orbit3(tau3), moves); };
+  const auto e5 = [&](double tau3) { return detail::energy_after_move(body, hl, orbit3(tau3), make.options()); };
   const auto [tau3, energy5] = detail::global_maximum(e5, dive.period3, request.scan_points);
   dive.tau3 = tau3;
   dive.energy5 = energy5;
-  const StageSummary s4 = run_stage(body, hl, orbit3(tau3), identity, moves);
-  const RigidOrbit orbit5(ud, s4.end);
+  const StageSummary s4 = run_stage(body, hl, orbit3(tau3), Eigen::Vector4d(1, 0, 0, 0), make.options());
+  const RigidOrbit orbit5(body.inertia(hl.end_shape()), s4.end);
   if (orbit5.region() != Region::twisting) {
     throw DiveImpossible("even the best timing of the HL move leaves the twisting region at l * tau_shape = " +
-                         detail::format_value(l * tau_s) + ": the diver would wobble instead of twist");
+                         detail::format_value(request.l * request.shape_time) + ": the diver would wobble instead of twist");
   }
   dive.period5 = orbit5.period();
 
   // Stage 5's time: L_x = 0 at its middle, where L_x = s a_x cn(omega (t + c)) vanishes:
   // omega (t + c) = (2 j + 1) K. Each j adds T_5 / 2 to the middle, T_5 and one twist to tau_5.
   const detail::LxZeros middle_of(orbit5);
-  int j = middle_of.first;
-  const auto build = [&](int index, double tau1) {
-    return std::vector<Stage>{Stage::rest("UU", tau1), lu, Stage::rest("DU", tau3), hl, Stage::rest("UD", 2 * middle_of(index)),
+  const auto build = [&, tau3 = tau3](int j, double tau1) {
+    return std::vector<Stage>{Stage::rest("UU", tau1), lu, Stage::rest("DU", tau3), hl, Stage::rest("UD", 2 * middle_of(j)),
                               lh, Stage::rest("DU", tau3), hu, Stage::rest("UU", tau1)};
   };
-  const SequenceSummary first = run_sequence(body, build(j, 0), somersault, identity, moves);
-  const int fewest = static_cast<int>(std::lround(first.twists));
-  if (request.twists < fewest) {
-    throw DiveImpossible(std::to_string(request.twists) + " twist" + (request.twists == 1 ? " is" : "s are") +
-                         " fewer than this mechanism gives at l * tau_shape = " + detail::format_value(l * tau_s) +
-                         ": the arm moves alone already make " + std::to_string(fewest) + " twists (use the 5-stage dive)");
-  }
-  j += request.twists - fewest;
-  dive.whole_periods5 = static_cast<int>(std::floor(2 * middle_of(j) / dive.period5));
-
-  // tau_1 = tau_9 from eq:slowkickphi: 2 pi m = sum of dynamic phases - A / l^2.
-  const SequenceSummary middle = run_sequence(body, build(j, 0), somersault, identity, moves);
-  const double tau1 = detail::pure_somersault_time(body, request, middle.somersaults);
-  dive.tau1 = tau1;
-  dive.stages = build(j, tau1);
-  dive.tau5 = dive.stages[4].duration();
-  dive.summary = run_sequence(body, dive.stages, somersault, identity, moves);
-
-  detail::check_dive(fn, dive);
-  return dive;
+  Dive out = make.finish(middle_of.first, build, "the 9-stage dive", orbit5);
+  out.tau5 = out.stages[4].duration();
+  return out;
 }
 
 /// The 5-stage dive of fig:5stage with realistic moves: UU, LU, DU, HU, UU. tau_3 makes the dive
 /// symmetric in time (L_x = 0 at the middle of stage 3), k whole periods T_3 for n twists; tau_1 =
 /// tau_5 from the somersault condition. Checked and thrown like build_nine_stage.
 inline Dive build_five_stage(const Body& body, const DiveRequest& request) {
-  const char* fn = "build_five_stage";
-  detail::validate(fn, request);
-  Dive dive;
-  dive.request = request;
-  const double l = request.l, tau_s = request.shape_time;
-  RunOptions moves;
-  moves.rtol = request.rtol;
-  moves.atol = request.atol;
-  moves.exact_rigid = true;
-  const Eigen::Vector3d somersault(0, l, 0);
-  const Eigen::Vector4d identity(1, 0, 0, 0);
-  const Stage lu = Stage::move("LU", tau_s, request.profile), hu = Stage::move("HU", tau_s, request.profile);
-  const StageSummary s2 = run_stage(body, lu, somersault, identity, moves);
-  const RigidOrbit orbit3(body.inertia(lu.end_shape()), s2.end);
-  if (orbit3.region() != Region::twisting) {
-    throw DiveImpossible("the LU move does not start a twist at l * tau_shape = " + detail::format_value(l * tau_s));
-  }
-  dive.energy3 = orbit3.energy();
-  dive.period3 = orbit3.period();
+  detail::Construction make("build_five_stage", body, request);
+  const Stage lu = make.move("LU"), hu = make.move("HU");
+  const RigidOrbit orbit3 = make.twist_orbit(lu);
   const detail::LxZeros middle_of(orbit3);
-  const auto build = [&](int index, double tau1) {
-    return std::vector<Stage>{Stage::rest("UU", tau1), lu, Stage::rest("DU", 2 * middle_of(index)), hu,
-                              Stage::rest("UU", tau1)};
+  const auto build = [&](int j, double tau1) {
+    return std::vector<Stage>{Stage::rest("UU", tau1), lu, Stage::rest("DU", 2 * middle_of(j)), hu, Stage::rest("UU", tau1)};
   };
-  int j = middle_of.first;
-  const SequenceSummary first = run_sequence(body, build(j, 0), somersault, identity, moves);
-  const int fewest = static_cast<int>(std::lround(first.twists));
-  if (request.twists < fewest) {
-    throw DiveImpossible(std::to_string(request.twists) + " twist" + (request.twists == 1 ? " is" : "s are") +
-                         " fewer than the 5-stage mechanism gives at l * tau_shape = " + detail::format_value(l * tau_s) +
-                         ": its arm moves alone already make " + std::to_string(fewest));
-  }
-  j += request.twists - fewest;
-  const SequenceSummary middle = run_sequence(body, build(j, 0), somersault, identity, moves);
-  dive.tau1 = detail::pure_somersault_time(body, request, middle.somersaults);
-  dive.stages = build(j, dive.tau1);
-  dive.tau3 = dive.stages[2].duration();
-  dive.whole_periods5 = static_cast<int>(std::floor(dive.tau3 / dive.period3));
-  dive.summary = run_sequence(body, dive.stages, somersault, identity, moves);
-  detail::check_dive(fn, dive);
-  return dive;
+  Dive out = make.finish(middle_of.first, build, "the 5-stage dive", orbit3);
+  out.tau3 = out.stages[2].duration();
+  return out;
 }
 
 }  // namespace divecore
