@@ -21,21 +21,27 @@ namespace divecore {
 /// where B = I~_b and A = I~_l = I~_r (principal moments).
 class AbductionModel {
  public:
+  /// Whether `body` has the paper's form, so that the closed forms apply.
+  static bool applies(const Body& body) {
+    const auto& s = body.segments();
+    if (s.size() != 3 || body.shape_dimension() != 2) return false;
+    const Segment &b = s[0], &l = s[1], &r = s[2];
+    const auto diagonal = [](const Eigen::Matrix3d& m) { return (m - Eigen::Matrix3d(m.diagonal().asDiagonal())).norm() == 0; };
+    return l.parent == 0 && r.parent == 0 && l.coordinate == 0 && r.coordinate == 1 && l.direction == 1 &&
+           r.direction == -1 && l.axis == Eigen::Vector3d::UnitX() && r.axis == Eigen::Vector3d::UnitX() &&
+           l.mass == r.mass && l.inertia == r.inertia && diagonal(l.inertia) && diagonal(b.inertia) &&
+           l.joint_on_parent.x() == 0 && r.joint_on_parent.x() == 0 && l.joint_on_parent.y() == -r.joint_on_parent.y() &&
+           l.joint_on_parent.z() == r.joint_on_parent.z() && l.joint_on_self == r.joint_on_self &&
+           l.joint_on_self.x() == 0 && l.joint_on_self.y() == 0;
+  }
+
   explicit AbductionModel(const Body& body) {
     const char* fn = "AbductionModel";
     const auto& s = body.segments();
     detail::require(s.size() == 3 && body.shape_dimension() == 2, fn,
                     "the closed forms need the three-segment model (trunk, left arm, right arm)");
-    const Segment &b = s[0], &l = s[1], &r = s[2];
-    const auto diagonal = [](const Eigen::Matrix3d& m) { return (m - Eigen::Matrix3d(m.diagonal().asDiagonal())).norm() == 0; };
-    const bool form =
-        l.parent == 0 && r.parent == 0 && l.coordinate == 0 && r.coordinate == 1 && l.direction == 1 &&
-        r.direction == -1 && l.axis == Eigen::Vector3d::UnitX() && r.axis == Eigen::Vector3d::UnitX() &&
-        l.mass == r.mass && l.inertia == r.inertia && diagonal(l.inertia) && diagonal(b.inertia) &&
-        l.joint_on_parent.x() == 0 && r.joint_on_parent.x() == 0 && l.joint_on_parent.y() == -r.joint_on_parent.y() &&
-        l.joint_on_parent.z() == r.joint_on_parent.z() && l.joint_on_self == r.joint_on_self &&
-        l.joint_on_self.x() == 0 && l.joint_on_self.y() == 0;
-    detail::require(form, fn, "the body is not of the paper's symmetric abduction form (app:components)");
+    detail::require(applies(body), fn, "the body is not of the paper's symmetric abduction form (app:components)");
+    const Segment &l = s[1], &b = s[0];
     const double mu = l.mass, big_m = body.mass();
     const double alpha = mu * (big_m - mu) / big_m, beta = mu * mu / big_m;
     const double d = l.joint_on_parent.y(), h = l.joint_on_parent.z(), c = l.joint_on_self.z();
@@ -65,6 +71,25 @@ class AbductionModel {
     Eigen::Matrix3d out;
     out << ixx, 0, 0, 0, iyy, iyz, 0, iyz, izz;
     return out;
+  }
+
+  /// Omega = I^-1 (L - A) from the closed forms, with the block structure of eq:I3 and eq:A3:
+  /// two sin/cos pairs and a 2x2 solve, for the equations of motion.
+  Eigen::Vector3d angular_velocity(double left, double right, double left_rate, double right_rate,
+                                   const Eigen::Vector3d& L) const {
+    const auto& a = a_;
+    const double sl = std::sin(left), cl = std::cos(left), sr = std::sin(right), cr = std::cos(right);
+    const double cos_plus = cl + cr, sin_plus = sl + sr, cos_minus = cl - cr, sin_minus = sl - sr;
+    const double cos2_plus = 2 * (cl * cl + cr * cr) - 2, sin2_minus = 2 * (sl * cl - sr * cr);
+    const double c_sum = cl * cr - sl * sr, s_diff = sl * cr - cl * sr;
+    const double ixx = a[0] - 2 * a[1] * cos_plus + 2 * a[2] * sin_plus - 2 * a[3] * c_sum;
+    const double iyy = a[5] - 2 * a[1] * cos_plus + a[4] * cos2_plus - 2 * a[3] * cl * cr;
+    const double izz = a[6] + 2 * a[2] * sin_plus - a[4] * cos2_plus + 2 * a[3] * sl * sr;
+    const double iyz = a[2] * cos_minus - a[1] * sin_minus + a[4] * sin2_minus - a[3] * s_diff;
+    const double cross = a[3] * c_sum;
+    const double ax = (a[7] - a[1] * cl + a[2] * sl - cross) * left_rate + (-a[7] + a[1] * cr - a[2] * sr + cross) * right_rate;
+    const double det = iyy * izz - iyz * iyz;
+    return {(L.x() - ax) / ixx, (izz * L.y() - iyz * L.z()) / det, (iyy * L.z() - iyz * L.y()) / det};
   }
 
   /// (A_l, A_r) with A = (A_l dalpha_l + A_r dalpha_r, 0, 0) (eq:A3, app:components).

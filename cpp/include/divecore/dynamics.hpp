@@ -5,9 +5,11 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "abduction.hpp"
 #include "body.hpp"
 #include "kick.hpp"
 #include "ode_integrate.hpp"
@@ -40,12 +42,15 @@ class StageDynamics {
   StageDynamics(const Body& body, const ShapeSchedule& schedule, double l)
       : body_(&body), schedule_(&schedule), l_(l), moving_(schedule.moving()) {
     if (!moving_) rest_inverse_ = body.inertia(schedule.start()).inverse();
+    if (moving_ && AbductionModel::applies(body)) closed_.emplace(body);
   }
 
-  /// Omega = I^-1 (L - A) at time t.
+  /// Omega = I^-1 (L - A) at time t (for the paper's body from the closed forms of app:components,
+  /// which tests hold to the general sums to 1e-13).
   Eigen::Vector3d angular_velocity(double t, const Eigen::Vector3d& L) const {
     if (!moving_) return rest_inverse_ * L;
     const ShapeState s = (*schedule_)(t);
+    if (closed_) return closed_->angular_velocity(s.angle[0], s.angle[1], s.rate[0], s.rate[1], L);
     const auto [inertia, shift] = body_->inertia_and_momentum_shift(s.angle, s.rate);
     return inertia.partialPivLu().solve(L - shift);
   }
@@ -69,6 +74,7 @@ class StageDynamics {
   double l_;
   bool moving_;
   Eigen::Matrix3d rest_inverse_ = Eigen::Matrix3d::Identity();
+  std::optional<AbductionModel> closed_;
 };
 
 namespace detail {
