@@ -22,6 +22,7 @@ option(DIVECORE_TESTS "Build the C++ tests" ${PROJECT_IS_TOP_LEVEL})
 
 include(cmake/PyPIEigen.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 message(STATUS "divecore: using Eigen ${Eigen3_VERSION} from ${Eigen3_DIR}")
 
 configure_file(cpp/include/divecore/version.hpp.in ${PROJECT_BINARY_DIR}/include/divecore/version.hpp @ONLY)
@@ -34,7 +35,7 @@ target_include_directories(divecore PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(divecore PUBLIC Eigen3::Eigen)
+target_link_libraries(divecore PUBLIC Eigen3::Eigen Threads::Threads)
 set_target_properties(divecore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(divecore PRIVATE -Wall -Wextra -Wpedantic)
@@ -43,7 +44,7 @@ endif()
 if(DIVECORE_PYTHON)
   find_package(Python REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 CONFIG REQUIRED)
-  pybind11_add_module(_core MODULE cpp/bindings/core.cpp cpp/bindings/dynamics.cpp)
+  pybind11_add_module(_core MODULE cpp/bindings/core.cpp cpp/bindings/dynamics.cpp cpp/bindings/scan.cpp)
   target_link_libraries(_core PRIVATE divecore)
   target_compile_definitions(_core PRIVATE DIVECORE_EIGEN_DIR="${Eigen3_DIR}")
   install(TARGETS _core DESTINATION divecore)

@@ -90,5 +90,6 @@ inline const char* region_name(divecore::Region r) {
 
 
 void bind_dynamics(py::module_& m);
+void bind_scan(py::module_& m);
 
 }  // namespace divecore_bindings

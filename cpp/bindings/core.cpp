@@ -75,7 +75,17 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("coordinate", &divecore::Segment::coordinate)
       .def("__repr__", [](const divecore::Segment& s) {
         return "Segment('" + s.name + "', mass=" + divecore::detail::format_value(s.mass) + ")";
-      });
+      })
+      .def(py::pickle(
+          [](const divecore::Segment& s) {
+            return py::make_tuple(s.name, s.mass, s.inertia, s.parent, s.joint_on_parent, s.joint_on_self, s.axis,
+                                  s.direction, s.coordinate);
+          },
+          [](const py::tuple& t) {
+            return divecore::Segment{t[0].cast<std::string>(), t[1].cast<double>(), t[2].cast<Eigen::Matrix3d>(),
+                                     t[3].cast<int>(), t[4].cast<Eigen::Vector3d>(), t[5].cast<Eigen::Vector3d>(),
+                                     t[6].cast<Eigen::Vector3d>(), t[7].cast<double>(), t[8].cast<int>()};
+          }));
 
   py::class_<divecore::Body>(m, "Body", "The athlete as a tree of rigid segments (sec:model).")
       .def(py::init<std::vector<divecore::Segment>, std::vector<std::string>>(), "segments"_a, "coordinates"_a)
@@ -148,7 +158,12 @@ PYBIND11_MODULE(_core, m) {
            "The constants a_0..a_7 of app:components, derived from the segment data.")
       .def("__repr__", [](const divecore::Body& b) {
         return "Body(" + std::to_string(b.segments().size()) + " segments, mass=" + divecore::detail::format_value(b.mass()) + ")";
-      });
+      })
+      .def(py::pickle([](const divecore::Body& b) { return py::make_tuple(b.segments(), b.coordinates()); },
+                      [](const py::tuple& t) {
+                        return divecore::Body(t[0].cast<std::vector<divecore::Segment>>(),
+                                              t[1].cast<std::vector<std::string>>());
+                      }));
 
   m.def("abduction_inertia", [](const divecore::Body& body, py::object left, py::object right) {
     const divecore::AbductionModel model(body);
@@ -220,4 +235,5 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("principal_moments", &divecore::RigidOrbit::principal_moments);
 
   bind_dynamics(m);
+  bind_scan(m);
 }

@@ -79,7 +79,22 @@ void bind_dynamics(py::module_& m) {
       .def("__repr__", [](const divecore::Stage& s) {
         return "Stage." + std::string(divecore::kind_name(s.kind())) + "('" + s.code() + "', " +
                divecore::detail::format_value(s.duration()) + ")";
-      });
+      })
+      .def(py::pickle(
+          [](const divecore::Stage& s) {
+            return py::make_tuple(std::string(divecore::kind_name(s.kind())), s.code(), from_shape(s.start_shape()),
+                                  from_shape(s.end_shape()), s.duration(),
+                                  std::string(divecore::profile_name(s.schedule().profile())));
+          },
+          [](const py::tuple& t) {
+            const auto kind = t[0].cast<std::string>();
+            const auto code = t[1].cast<std::string>();
+            const auto start = to_shape(t[2].cast<std::vector<double>>()), end = to_shape(t[3].cast<std::vector<double>>());
+            const double duration = t[4].cast<double>();
+            if (kind == "rest") return divecore::Stage::rest_at(start, duration, code);
+            if (kind == "kick") return divecore::Stage::kick_between(start, end, code);
+            return divecore::Stage::move_between(start, end, duration, divecore::profile_from_name(t[5].cast<std::string>()), code);
+          }));
 
   py::class_<divecore::StageSummary>(m, "StageSummary", "What one stage did: tab:513XD's columns and more (SI units).")
       .def_readonly("code", &divecore::StageSummary::code)

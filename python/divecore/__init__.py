@@ -28,6 +28,7 @@ from .dives import DiveImpossible, DiveResult, build_dive, kick_timing_energies
 from .dynamics import Trajectory, run, trajectory
 from .fina import FinaCode, dive_from_code, parse_code
 from .model import ModelSummary, model_summary
+from .scans import ScanResult, scan, scan_e5
 from .tables import Column, Table
 
 __all__ = [
@@ -38,6 +39,7 @@ __all__ = [
     "FinaCode",
     "ModelSummary",
     "RigidOrbit",
+    "ScanResult",
     "Segment",
     "SequenceSummary",
     "Stage",
@@ -64,6 +66,8 @@ __all__ = [
     "rotation_of",
     "rotation_x",
     "run",
+    "scan",
+    "scan_e5",
     "solid_angle",
     "somersault_angle",
     "trajectory",

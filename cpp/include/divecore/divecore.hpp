@@ -19,6 +19,7 @@
 #include "quadrature.hpp"
 #include "rigid_orbit.hpp"
 #include "rotation.hpp"
+#include "scan.hpp"
 #include "schedule.hpp"
 #include "segment.hpp"
 #include "stage.hpp"

@@ -1,0 +1,199 @@
+"""Scans of kick timing and more: a stage sequence over arrays or grids of stage times, l or tau_shape (issue #5).
+
+The loops run in C++ on all cores with the GIL released; a long scan is cut into chunks, so that
+a progress callback can report and Ctrl-C stops cleanly between chunks, keeping what was done.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _core
+from ._core import Body, Stage
+
+__all__ = ["ScanResult", "scan", "scan_e5"]
+
+
+@dataclass
+class ScanResult:
+    """Arrays shaped like the scan's grid (n,) or (n1, n2): `energy` (J) at the end in the last
+    stage's end shape, `end` L (..., 3), `duration` (s), `somersaults`, `twists`; with summaries,
+    per-stage arrays (..., stages): stage_energy, stage_area, stage_dynamic_phase,
+    stage_somersaults, stage_twists, stage_end_energy. `values` holds each axis' values;
+    `completed` is False when the scan was interrupted (then only the first `count` points, in
+    flat order, are filled; the rest are NaN)."""
+
+    values: list[np.ndarray]
+    energy: np.ndarray
+    end: np.ndarray
+    duration: np.ndarray
+    somersaults: np.ndarray
+    twists: np.ndarray
+    stage_arrays: dict[str, np.ndarray] = field(default_factory=dict)
+    rhs_calls: int = 0
+    fallbacks: int = 0
+    count: int = 0
+    completed: bool = True
+
+    def __getattr__(self, name: str):
+        arrays = self.__dict__.get("stage_arrays", {})
+        if name in arrays:
+            return arrays[name]
+        raise AttributeError(name)
+
+
+def _axis(spec, stages: Sequence[Stage]) -> tuple[str, int, np.ndarray]:
+    """('duration', i, values), ('l', values) or ('shape_time', values)."""
+    if not isinstance(spec, (tuple, list)) or len(spec) not in (2, 3):
+        raise ValueError("an axis is ('duration', stage_index, values), ('l', values) or ('shape_time', values)")
+    name = spec[0]
+    if name == "duration":
+        if len(spec) != 3:
+            raise ValueError("a duration axis is ('duration', stage_index, values)")
+        stage = int(spec[1])
+        if not 0 <= stage < len(stages):
+            raise ValueError(f"stage index {stage} is outside [0, {len(stages)})")
+        values = spec[2]
+    elif name in ("l", "shape_time"):
+        if len(spec) != 2:
+            raise ValueError(f"a {name} axis is ({name!r}, values)")
+        stage, values = -1, spec[1]
+    else:
+        raise ValueError(f"scan parameter {name!r} is not one of duration, l, shape_time")
+    values = np.asarray(values, dtype=float)
+    if values.ndim != 1 or values.size == 0:
+        raise ValueError(f"the values of the {name} axis must be a non-empty 1-D array, got shape {values.shape}")
+    return name, stage, values
+
+
+def scan(
+    stages: Sequence[Stage],
+    axis,
+    second=None,
+    *,
+    L0=None,
+    l: float = 100.0,  # noqa: E741
+    body: Body | None = None,
+    threads: int | None = None,
+    rtol: float = 1e-10,
+    atol: float = 1e-10,
+    summaries: bool = False,
+    integrals: bool = True,
+    chunk: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> ScanResult:
+    """Evaluate `stages` from L0 (default (0, l, 0)) at every value of `axis` (or every pair of the
+    grid `axis` x `second`). An axis is ('duration', stage_index, values) (s), ('l', values)
+    (kg m^2/s) or ('shape_time', values) (s, every move). threads: None or 0 for all cores.
+    integrals=False skips the rests' areas (fastest for energy scans; somersaults and twists are
+    then NaN). progress(done, total) is called after each chunk; KeyboardInterrupt stops between
+    chunks and returns what was done (completed = False)."""
+    stages = list(stages)
+    if not stages:
+        raise ValueError("stages is empty")
+    body = Body.frohlich() if body is None else body
+    if threads is None:
+        threads = 0
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 0:
+        raise ValueError(f"threads = {threads!r} is outside [1, inf) (None or 0: all cores)")
+    L0 = np.array([0.0, l, 0.0]) if L0 is None else np.asarray(L0, dtype=float)
+    if L0.shape != (3,):
+        raise ValueError(f"L0 must have shape (3,), got {L0.shape}")
+    axes = [_axis(axis, stages)] + ([_axis(second, stages)] if second is not None else [])
+    shape = tuple(a[2].size for a in axes)
+    total = math.prod(shape)
+    # Chunks along the first axis keep the grid rows whole.
+    row = total // shape[0]
+    if chunk is None:
+        chunk = total if progress is None else max(1, min(total, 20000))
+    rows_per_chunk = max(1, chunk // row)
+    flat: dict[str, list[np.ndarray]] = {}
+    rhs_calls = fallbacks = count = 0
+    completed = True
+    try:
+        for start in range(0, shape[0], rows_per_chunk):
+            # Every chunk tabulates its moves at the whole axis' first value: chunking changes nothing.
+            part = [(axes[0][0], axes[0][1], axes[0][2][start:start + rows_per_chunk].tolist(), float(axes[0][2][0]))]
+            part += [(a[0], a[1], a[2].tolist(), float(a[2][0])) for a in axes[1:]]
+            result = _core._scan(body, stages, L0, part, rtol, atol, threads, summaries, integrals)
+            for key, value in result.arrays().items():
+                flat.setdefault(key, []).append(value)
+            rhs_calls += result.rhs_calls
+            fallbacks += result.fallbacks
+            count += result.points
+            if progress is not None:
+                progress(count, total)
+    except KeyboardInterrupt:
+        completed = False
+
+    def assemble(key: str, per_point: int) -> np.ndarray:
+        data = np.concatenate(flat[key]) if key in flat else np.empty(0)
+        full = np.full(total * per_point, np.nan)
+        full[: data.size] = data
+        return full.reshape(shape + ((per_point,) if per_point > 1 else ()))
+
+    nstages = len(stages)
+    out = ScanResult(
+        values=[a[2] for a in axes],
+        energy=assemble("energy", 1),
+        end=assemble("end", 3),
+        duration=assemble("duration", 1),
+        somersaults=assemble("somersaults", 1),
+        twists=assemble("twists", 1),
+        rhs_calls=rhs_calls,
+        fallbacks=fallbacks,
+        count=count,
+        completed=completed,
+    )
+    if not integrals:
+        out.somersaults[:] = np.nan
+        out.twists[:] = np.nan
+    if summaries:
+        for key in ("stage_energy", "stage_area", "stage_dynamic_phase", "stage_somersaults", "stage_twists",
+                    "stage_end_energy"):
+            out.stage_arrays[key] = assemble(key, nstages) if nstages > 1 else assemble(key, 1)[..., None]
+    return out
+
+
+def scan_e5(
+    tau3,
+    *,
+    realistic: bool = True,
+    kick: str = "HL",
+    l: float = 100.0,  # noqa: E741
+    shape_time: float = 0.25,
+    body: Body | None = None,
+    threads: int | None = None,
+    rtol: float = 1e-10,
+    atol: float = 1e-10,
+    chunk: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> ScanResult:
+    """E_5 as a function of the time tau_3 spent in stage 3 (s): fig:E5slow (realistic: the LU move
+    from (0, l, 0), the DU rest for tau_3, then the `kick` move over shape_time) or fig:E5tk
+    (realistic=False: the LU and `kick` kicks). Returns a ScanResult with `.energy` shaped like tau3."""
+    body = Body.frohlich() if body is None else body
+    tau3 = np.asarray(tau3, dtype=float)
+    if realistic:
+        start = _core._run_sequence(body, [Stage.move("LU", shape_time)], np.array([0.0, l, 0.0]),
+                                    np.array([1.0, 0, 0, 0]), rtol, atol, True, 1_000_000).end
+        second = Stage.move(kick, shape_time)
+    else:
+        start = _core.rotation_x(body.tilt("LU")) @ np.array([0.0, l, 0.0])
+        second = Stage.kick(kick)
+    end_shape = tuple(second.end_shape)
+    rest = "DU" if end_shape != (0.0, math.pi) else "UD"
+    stages = [Stage.rest(rest, 0.0), second]
+    result = scan(stages, ("duration", 0, tau3.ravel()), L0=start, body=body, threads=threads, rtol=rtol, atol=atol,
+                  integrals=False, chunk=chunk, progress=progress)
+    result.energy = result.energy.reshape(tau3.shape)
+    return result
+
+
+def cpu_count() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)

@@ -1,0 +1,118 @@
+"""Scans (issue #5): results against the adaptive path, independent of threads, grids, interrupts, pickling."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+import divecore
+from divecore import Stage
+
+L = 100.0
+
+
+@pytest.fixture(scope="module")
+def l3():
+    return divecore.run([Stage.move("LU", 0.25)]).end  # L_3(0) after the realistic LU move
+
+
+def test_e5_scan_matches_the_adaptive_path(l3):
+    taus = np.linspace(0, 0.1, 60)
+    fast = divecore.scan_e5(taus)
+    slow = divecore.kick_timing_energies(l3, "DU", taus, "HL", 0.25)
+    # Both at rtol = atol = 1e-10: the tabulated moves agree with the adaptive ones to ~1e-10.
+    np.testing.assert_allclose(fast.energy, slow, rtol=1e-8)
+    assert fast.fallbacks == 0
+    # fig:E5slow: the maximum near 0.0564 T_3 (the construction's own maximum: 1802.33).
+    assert fast.energy.max() == pytest.approx(1802.33, rel=1e-4)
+
+
+def test_results_do_not_depend_on_threads():
+    taus = np.linspace(0, 0.1, 101)
+    one = divecore.scan_e5(taus, threads=1)
+    two = divecore.scan_e5(taus, threads=2)
+    three = divecore.scan_e5(taus, threads=3)
+    assert np.array_equal(one.energy, two.energy) and np.array_equal(one.energy, three.energy)
+    chunked = divecore.scan_e5(taus, chunk=7, progress=lambda done, total: None)
+    assert np.array_equal(one.energy, chunked.energy)  # nor on chunking
+
+
+def test_kick_model_scan_is_fig_e5tk():
+    # fig:E5tk: the HU kick's E_5(tau_3) peaks at T_3 / 2 with 0.0885 l^2 (2e-3: NOTES.md).
+    T3 = divecore.RigidOrbit(divecore.Body.frohlich().inertia(0, np.pi),
+                             divecore.rotation_x(-0.14690) @ [0, L, 0]).period
+    taus = np.linspace(0, T3, 401)
+    e5 = divecore.scan_e5(taus, realistic=False, kick="HU").energy
+    assert taus[np.argmax(e5)] == pytest.approx(T3 / 2, abs=T3 / 400)
+    assert e5.max() / L**2 == pytest.approx(0.0885, rel=2e-3)
+    hl = divecore.scan_e5(taus, realistic=False, kick="HL").energy
+    assert hl.max() / L**2 == pytest.approx(0.1835, rel=2e-3)
+
+
+def test_general_scan_with_summaries_and_a_grid():
+    stages = [Stage.rest("UU", 0.1), Stage.move("LU", 0.25), Stage.rest("DU", 0.05), Stage.move("HL", 0.25),
+              Stage.rest("UD", 0.1)]
+    t3 = np.linspace(0.0, 0.05, 4)
+    t5 = np.linspace(0.05, 0.2, 3)
+    grid = divecore.scan(stages, ("duration", 2, t3), ("duration", 4, t5), summaries=True)
+    assert grid.energy.shape == (4, 3) and grid.end.shape == (4, 3, 3) and grid.stage_energy.shape == (4, 3, 5)
+    for i in (0, 3):
+        for j in (0, 2):
+            run = divecore.run([stages[0], stages[1], stages[2].with_duration(t3[i]), stages[3],
+                                stages[4].with_duration(t5[j])], exact_rigid=True)
+            assert grid.somersaults[i, j] == pytest.approx(run.somersaults, abs=1e-8)
+            assert grid.twists[i, j] == pytest.approx(run.twists, abs=1e-8)
+            np.testing.assert_allclose(grid.end[i, j], run.end, atol=1e-7 * L)
+            np.testing.assert_allclose(grid.stage_area[i, j], [s.area for s in run.stages], rtol=1e-7, atol=1e-6)
+
+
+def test_l_and_shape_time_axes_obey_the_scaling_law():
+    stages = [Stage.move("LU", 0.25), Stage.rest("DU", 0.1), Stage.move("HL", 0.25)]
+    by_l = divecore.scan(stages, ("l", [100.0, 200.0]))
+    # NOTES.md: energies scale as l^2 at fixed l * tau_shape; at fixed tau_shape they do not.
+    both = divecore.scan([Stage.move("LU", 0.125), Stage.rest("DU", 0.05), Stage.move("HL", 0.125)], ("l", [200.0]))
+    assert both.energy[0] / 200**2 == pytest.approx(by_l.energy[0] / 100**2, rel=1e-8)
+    shapes = divecore.scan(stages, ("shape_time", [0.25, 0.125]))
+    assert shapes.energy[0] == pytest.approx(by_l.energy[0], rel=1e-10)
+
+
+def test_interrupt_keeps_what_was_done():
+    calls = []
+
+    def progress(done, total):
+        calls.append(done)
+        if done >= 40:
+            raise KeyboardInterrupt
+
+    result = divecore.scan_e5(np.linspace(0, 0.1, 100), chunk=20, progress=progress)
+    assert not result.completed and result.count == 40
+    assert np.all(np.isfinite(result.energy[:40])) and np.all(np.isnan(result.energy[40:]))
+    assert calls == [20, 40]
+
+
+def test_scans_pickle_for_distributed_sweeps():
+    stages = [Stage.rest("DU", 0.0), Stage.move("HL", 0.25)]
+    again = pickle.loads(pickle.dumps((divecore.Body.frohlich(), stages)))
+    a = divecore.scan(stages, ("duration", 0, [0.01, 0.02]), L0=[0, 99, -14])
+    b = divecore.scan(again[1], ("duration", 0, [0.01, 0.02]), L0=[0, 99, -14], body=again[0])
+    assert np.array_equal(a.energy, b.energy)
+    result = pickle.loads(pickle.dumps(a))
+    assert np.array_equal(result.energy, a.energy)
+
+
+def test_bad_input():
+    stages = [Stage.rest("DU", 0.0), Stage.move("HL", 0.25)]
+    with pytest.raises(ValueError, match="non-empty"):
+        divecore.scan(stages, ("duration", 0, []))
+    with pytest.raises(ValueError, match="threads"):
+        divecore.scan(stages, ("duration", 0, [0.1]), threads=-1)
+    with pytest.raises(ValueError, match="stage index"):
+        divecore.scan(stages, ("duration", 5, [0.1]))
+    with pytest.raises(ValueError, match="duration"):
+        divecore.scan(stages, ("duration", 0, [-0.1]))
+    with pytest.raises(ValueError, match="kick"):
+        divecore.scan([Stage.kick("HL")], ("duration", 0, [0.1]))
+    with pytest.raises(ValueError, match="parameter"):
+        divecore.scan(stages, ("mass", [1.0]))
+    with pytest.raises(ValueError, match="rtol"):
+        divecore.scan(stages, ("duration", 0, [0.1]), rtol=0)
