@@ -13,6 +13,7 @@
 #include "elliptic.hpp"
 #include "optimize.hpp"
 #include "rigid_orbit.hpp"
+#include "scan.hpp"
 #include "stage.hpp"
 
 namespace divecore {
@@ -201,14 +202,18 @@ class Construction {
   template <class Build>
   Dive finish(int first, const Build& build, const char* mechanism, const RigidOrbit& middle_orbit) {
     const DiveRequest& request = dive_.request;
-    const int fewest = static_cast<int>(std::lround(run(build(first, 0.0)).twists));
+    const SequenceSummary shortest = run(build(first, 0.0));
+    const int fewest = static_cast<int>(std::lround(shortest.twists));
     if (request.twists < fewest) {
       throw DiveImpossible(std::to_string(request.twists) + " twist" + (request.twists == 1 ? " is" : "s are") +
                            " fewer than this mechanism gives at l * tau_shape = " + product() + ": the arm moves of " +
                            mechanism + " alone already make " + std::to_string(fewest) + " twists");
     }
     const int j = first + request.twists - fewest;
-    dive_.tau1 = pure_somersault_time(body_, request, run(build(j, 0.0)).somersaults);
+    // Each further j adds one period of the middle orbit: eq:mont's 2 E T / l - S per period.
+    const double per_period = (2 * middle_orbit.energy() * middle_orbit.period() / middle_orbit.momentum() -
+                               middle_orbit.solid_angle()) / (2 * 3.14159265358979323846);
+    dive_.tau1 = pure_somersault_time(body_, request, shortest.somersaults + (j - first) * per_period);
     dive_.stages = build(j, dive_.tau1);
     const double middle = dive_.stages[dive_.stages.size() / 2].duration();
     dive_.whole_periods5 = static_cast<int>(std::floor(middle / middle_orbit.period()));
@@ -245,8 +250,19 @@ inline Dive build_nine_stage(const Body& body, const DiveRequest& request) {
   const Stage lu = make.move("LU"), hl = make.move("HL"), lh = make.move("LH"), hu = make.move("HU");
   const RigidOrbit orbit3 = make.twist_orbit(lu);
 
-  // Stage 3's time: the global maximum of E_5(tau_3) over one period (fig:E5slow).
-  const auto e5 = [&](double tau3) { return detail::energy_after_move(body, hl, orbit3(tau3), make.options()); };
+  // Stage 3's time: the global maximum of E_5(tau_3) over one period (fig:E5slow), with the HL
+  // move tabulated once (scan.hpp) since only its start differs between the timings.
+  ScanState calibration = ScanState::Zero();
+  calibration.head<3>() = orbit3(0);
+  const detail::TabulatedMove table(body, hl, calibration, make.options());
+  const Eigen::Matrix3d ud = body.inertia(hl.end_shape());
+  const auto e5 = [&](double tau3) {
+    ScanState y = ScanState::Zero();
+    y.head<3>() = orbit3(tau3);
+    long calls = 0;
+    if (table.run(y, calls)) return energy(ud, Eigen::Vector3d(y.head<3>()));
+    return detail::energy_after_move(body, hl, orbit3(tau3), make.options());
+  };
   const auto [tau3, energy5] = detail::global_maximum(e5, dive.period3, request.scan_points);
   dive.tau3 = tau3;
   dive.energy5 = energy5;
