@@ -69,6 +69,51 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
+def _scan(args: argparse.Namespace) -> str:
+    import time
+
+    import numpy as np
+
+    from .scans import scan_e5
+
+    if args.n < 1:
+        raise ValueError(f"-n = {args.n} is outside [1, inf)")
+    if not args.to >= getattr(args, "from"):
+        raise ValueError(f"--to = {args.to} is below --from = {getattr(args, 'from')}")
+    if getattr(args, "from") < 0:
+        raise ValueError(f"--from = {getattr(args, 'from')} is outside [0, inf) (a time in s)")
+    taus = np.linspace(getattr(args, "from"), args.to, args.n)
+    started = time.monotonic()
+    show = not args.quiet
+
+    def progress(done: int, total: int) -> None:
+        if not show:
+            return
+        width = 30
+        filled = int(width * done / total)
+        rate = done / max(time.monotonic() - started, 1e-9)
+        print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} timings, {rate:,.0f}/s",
+              end="", file=sys.stderr, flush=True)
+
+    result = scan_e5(taus, realistic=args.realistic, kick=args.kick, l=args.l, shape_time=args.shape_time,
+                     threads=args.threads, rtol=args.rtol, atol=args.rtol, chunk=max(1, args.n // 100),
+                     progress=progress)
+    if show:
+        print(file=sys.stderr)
+    done = result.count
+    if not result.completed:
+        print(f"divecore: interrupted after {done} of {args.n} timings; writing those", file=sys.stderr)
+    lines = ["tau3,E5"] + [f"{t!r},{e!r}" for t, e in zip(taus[:done].tolist(), result.energy[:done].tolist())]
+    text = "\n".join(lines) + "\n"
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write(text)
+        best = int(np.nanargmax(result.energy[:done])) if done else 0
+        return (f"wrote {done} timings to {args.out}; maximum E5 = {result.energy[best]:.6f} J "
+                f"at tau3 = {taus[best]:.6f} s")
+    return text.rstrip("\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="divecore",
@@ -114,6 +159,29 @@ def build_parser() -> argparse.ArgumentParser:
     table.add_argument("--l", type=_positive(float), default=100.0, help="angular momentum l in kg m^2/s (default 100)")
     table.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
     table.set_defaults(run=_table)
+
+    scan = commands.add_parser(
+        "scan",
+        help="scan a kick timing on all cores: e5 is E_5 against the time tau_3 in stage 3 (fig:E5tk, fig:E5slow)",
+        description="E_5 (J) against tau_3 (s): after the LU move (or kick) from pure somersault, the DU rest "
+        "for tau_3, then the HL move (or kick). Writes CSV (tau3,E5); a progress bar goes to stderr; Ctrl-C "
+        "stops and keeps the timings done.",
+    )
+    scan.add_argument("what", choices=["e5"], help="which scan")
+    scan.add_argument("--from", type=float, default=0.0, help="first tau_3 in s (default 0)")
+    scan.add_argument("--to", type=float, default=0.1, help="last tau_3 in s (default 0.1)")
+    scan.add_argument("-n", type=int, default=1000, help="number of timings (default 1000)")
+    scan.add_argument("--realistic", action="store_true",
+                      help="realistic arm moves over --shape-time (fig:E5slow); default: the kick model (fig:E5tk)")
+    scan.add_argument("--kick", choices=["HL", "HU"], default="HL", help="the second shape change (default HL)")
+    scan.add_argument("--l", type=_positive(float), default=100.0, help="angular momentum l in kg m^2/s (default 100)")
+    scan.add_argument("--shape-time", type=_positive(float), default=0.25,
+                      help="duration of each realistic arm move in s (default 0.25)")
+    scan.add_argument("--threads", type=_positive(int), default=None, help="threads (default: all cores)")
+    scan.add_argument("--rtol", type=_positive(float), default=1e-10, help="integration tolerance (default 1e-10)")
+    scan.add_argument("--out", help="write the CSV to this file instead of stdout")
+    scan.add_argument("--quiet", action="store_true", help="no progress bar")
+    scan.set_defaults(run=_scan)
     return parser
 
 
