@@ -10,11 +10,16 @@ void bind_scan(py::module_& m) {
       .def_readonly("completed", &divecore::ScanResult::completed)
       .def_readonly("rhs_calls", &divecore::ScanResult::rhs_calls)
       .def_readonly("fallbacks", &divecore::ScanResult::fallbacks)
-      .def("arrays", [](const divecore::ScanResult& r) {
-        const auto array = [](const std::vector<double>& v) { return Array(static_cast<py::ssize_t>(v.size()), v.data()); };
+      .def("arrays", [](divecore::ScanResult& r) {
+        // Each vector moves into the numpy array that owns it: no copy of the (large) results.
+        const auto array = [](std::vector<double>& v) {
+          auto* owned = new std::vector<double>(std::move(v));
+          py::capsule free(owned, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+          return py::array_t<double>(static_cast<py::ssize_t>(owned->size()), owned->data(), free);
+        };
         py::dict d("energy"_a = array(r.energy), "end"_a = array(r.end), "duration"_a = array(r.duration),
                    "somersaults"_a = array(r.somersaults), "twists"_a = array(r.twists));
-        if (!r.stage_energy.empty()) {
+        if (r.stage_energy.size() > 0) {
           d["stage_energy"] = array(r.stage_energy);
           d["stage_area"] = array(r.stage_area);
           d["stage_dynamic_phase"] = array(r.stage_dynamic_phase);

@@ -132,10 +132,14 @@ def scan(
         completed = False
 
     def assemble(key: str, per_point: int) -> np.ndarray:
-        data = np.concatenate(flat[key]) if key in flat else np.empty(0)
-        full = np.full(total * per_point, np.nan)
-        full[: data.size] = data
-        return full.reshape(shape + ((per_point,) if per_point > 1 else ()))
+        parts = flat.get(key, [])
+        data = parts[0] if len(parts) == 1 else (np.concatenate(parts) if parts else np.empty(0))
+        parts.clear()  # let the chunks go as soon as they are joined
+        if data.size < total * per_point:  # interrupted: NaN for the points not done
+            full = np.full(total * per_point, np.nan)
+            full[: data.size] = data
+            data = full
+        return data.reshape(shape + ((per_point,) if per_point > 1 else ()))
 
     nstages = len(stages)
     out = ScanResult(
