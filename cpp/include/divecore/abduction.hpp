@@ -38,9 +38,9 @@ class AbductionModel {
   explicit AbductionModel(const Body& body) {
     const char* fn = "AbductionModel";
     const auto& s = body.segments();
-    detail::require(s.size() == 3 && body.shape_dimension() == 2, fn,
+    DIVECORE_REQUIRE(s.size() == 3 && body.shape_dimension() == 2, fn,
                     "the closed forms need the three-segment model (trunk, left arm, right arm)");
-    detail::require(applies(body), fn, "the body is not of the paper's symmetric abduction form (app:components)");
+    DIVECORE_REQUIRE(applies(body), fn, "the body is not of the paper's symmetric abduction form (app:components)");
     const Segment &l = s[1], &b = s[0];
     const double mu = l.mass, big_m = body.mass();
     const double alpha = mu * (big_m - mu) / big_m, beta = mu * mu / big_m;

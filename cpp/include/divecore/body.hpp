@@ -143,7 +143,7 @@ class Body {
 
  private:
   void check_shape(const char* fn, const Shape& shape, const char* arg) const {
-    detail::require(shape.size() == shape_dimension(), fn,
+    DIVECORE_REQUIRE(shape.size() == shape_dimension(), fn,
                     std::string(arg) + " has " + std::to_string(shape.size()) + " coordinates, the body has " +
                         std::to_string(shape_dimension()));
     for (int k = 0; k < shape.size(); ++k) detail::require_finite(fn, arg, shape[k]);
@@ -152,39 +152,39 @@ class Body {
   void validate() {
     const char* fn = "Body";
     const int n = static_cast<int>(segments_.size());
-    detail::require(n >= 1 && n <= kMaxSegments, fn,
+    DIVECORE_REQUIRE(n >= 1 && n <= kMaxSegments, fn,
                     "a body has 1 to " + std::to_string(kMaxSegments) + " segments, got " + std::to_string(n));
-    detail::require(static_cast<int>(coordinates_.size()) <= kMaxShape, fn,
+    DIVECORE_REQUIRE(static_cast<int>(coordinates_.size()) <= kMaxShape, fn,
                     "a body has at most " + std::to_string(kMaxShape) + " shape coordinates");
     std::vector<int> used(coordinates_.size(), 0);
     for (int i = 0; i < n; ++i) {
       Segment& s = segments_[i];
       const std::string who = "segment '" + s.name + "'";
-      detail::require(std::isfinite(s.mass) && s.mass > 0, fn, who + ": mass must be positive and finite");
-      detail::require(s.inertia.allFinite(), fn, who + ": inertia must be finite");
-      detail::require((s.inertia - s.inertia.transpose()).norm() <= 1e-12 * s.inertia.norm(), fn,
+      DIVECORE_REQUIRE(std::isfinite(s.mass) && s.mass > 0, fn, who + ": mass must be positive and finite");
+      DIVECORE_REQUIRE(s.inertia.allFinite(), fn, who + ": inertia must be finite");
+      DIVECORE_REQUIRE((s.inertia - s.inertia.transpose()).norm() <= 1e-12 * s.inertia.norm(), fn,
                       who + ": inertia must be symmetric");
       const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s.inertia).eigenvalues();
-      detail::require(moments.minCoeff() > 0, fn, who + ": inertia must be positive definite");
+      DIVECORE_REQUIRE(moments.minCoeff() > 0, fn, who + ": inertia must be positive definite");
       const double slack = 1e-12 * moments.sum();
-      detail::require(moments[2] <= moments[0] + moments[1] + slack, fn,
+      DIVECORE_REQUIRE(moments[2] <= moments[0] + moments[1] + slack, fn,
                       who + ": principal moments violate the triangle inequality");
       if (i == 0) {
-        detail::require(s.parent == -1, fn, "segment 0 is the reference segment and has parent -1");
+        DIVECORE_REQUIRE(s.parent == -1, fn, "segment 0 is the reference segment and has parent -1");
         continue;
       }
-      detail::require(s.parent >= 0 && s.parent < i, fn, who + ": the parent must be listed before the segment");
-      detail::require(s.coordinate >= 0 && s.coordinate < static_cast<int>(coordinates_.size()), fn,
+      DIVECORE_REQUIRE(s.parent >= 0 && s.parent < i, fn, who + ": the parent must be listed before the segment");
+      DIVECORE_REQUIRE(s.coordinate >= 0 && s.coordinate < static_cast<int>(coordinates_.size()), fn,
                       who + ": joint coordinate index out of range");
-      detail::require(s.joint_on_parent.allFinite() && s.joint_on_self.allFinite(), fn,
+      DIVECORE_REQUIRE(s.joint_on_parent.allFinite() && s.joint_on_self.allFinite(), fn,
                       who + ": joint vectors must be finite");
-      detail::require(s.axis.allFinite() && s.axis.norm() > 0, fn, who + ": joint axis must be a non-zero vector");
-      detail::require(s.direction == 1 || s.direction == -1, fn, who + ": direction must be +1 or -1");
+      DIVECORE_REQUIRE(s.axis.allFinite() && s.axis.norm() > 0, fn, who + ": joint axis must be a non-zero vector");
+      DIVECORE_REQUIRE(s.direction == 1 || s.direction == -1, fn, who + ": direction must be +1 or -1");
       s.axis.normalize();
       ++used[s.coordinate];
     }
     for (std::size_t k = 0; k < used.size(); ++k) {
-      detail::require(used[k] > 0, fn, "shape coordinate '" + coordinates_[k] + "' drives no joint");
+      DIVECORE_REQUIRE(used[k] > 0, fn, "shape coordinate '" + coordinates_[k] + "' drives no joint");
     }
   }
 

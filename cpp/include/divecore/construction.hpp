@@ -88,11 +88,11 @@ inline void validate(const char* fn, const DiveRequest& request) {
   require_finite(fn, "somersaults", request.somersaults);
   require_finite(fn, "l", request.l);
   require_finite(fn, "shape_time", request.shape_time);
-  require(request.somersaults > 0, fn, "somersaults = " + format_value(request.somersaults) + " is outside (0, inf)");
-  require(request.twists >= 1, fn, "twists = " + std::to_string(request.twists) + " is outside [1, inf)");
-  require(request.l > 0, fn, "l = " + format_value(request.l) + " is outside (0, inf)");
-  require(request.shape_time > 0, fn, "shape_time = " + format_value(request.shape_time) + " is outside (0, inf)");
-  require(request.scan_points >= 8, fn, "scan_points must be at least 8");
+  DIVECORE_REQUIRE(request.somersaults > 0, fn, "somersaults = " + format_value(request.somersaults) + " is outside (0, inf)");
+  DIVECORE_REQUIRE(request.twists >= 1, fn, "twists = " + std::to_string(request.twists) + " is outside [1, inf)");
+  DIVECORE_REQUIRE(request.l > 0, fn, "l = " + format_value(request.l) + " is outside (0, inf)");
+  DIVECORE_REQUIRE(request.shape_time > 0, fn, "shape_time = " + format_value(request.shape_time) + " is outside (0, inf)");
+  DIVECORE_REQUIRE(request.scan_points >= 8, fn, "scan_points must be at least 8");
 }
 
 /// Times t > 0 in a rigid twisting stage where L_x = s a_x cn(omega (t + c)) = 0, i.e.
@@ -152,8 +152,8 @@ inline std::vector<double> kick_timing_energies(const Body& body, const Eigen::V
                                                 const std::vector<double>& taus, const Stage& move,
                                                 const RunOptions& options) {
   const char* fn = "kick_timing_energies";
-  detail::require(rest.kind() == StageKind::rest, fn, "the first stage must be a rest");
-  detail::require(move.kind() != StageKind::rest, fn, "the second stage must be a move or a kick");
+  DIVECORE_REQUIRE(rest.kind() == StageKind::rest, fn, "the first stage must be a rest");
+  DIVECORE_REQUIRE(move.kind() != StageKind::rest, fn, "the second stage must be a move or a kick");
   const RigidOrbit orbit(body.inertia(rest.start_shape()), L0);
   std::vector<double> out(taus.size());
   for (std::size_t k = 0; k < taus.size(); ++k) {

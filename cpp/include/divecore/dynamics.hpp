@@ -159,10 +159,10 @@ template <class Observer = ode::NoObserver>
 StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector3d& L0, const Eigen::Vector4d& q0,
                        const RunOptions& options = {}, Observer&& observer = {}) {
   const char* fn = "run_stage";
-  detail::require(L0.allFinite() && q0.allFinite(), fn, "L and q must be finite");
+  DIVECORE_REQUIRE(L0.allFinite() && q0.allFinite(), fn, "L and q must be finite");
   const double l = L0.norm();
-  detail::require(l > 0, fn, "L must be non-zero");
-  detail::require(std::abs(q0.norm() - 1) < 1e-6, fn, "q must be a unit quaternion");
+  DIVECORE_REQUIRE(l > 0, fn, "L must be non-zero");
+  DIVECORE_REQUIRE(std::abs(q0.norm() - 1) < 1e-6, fn, "q must be a unit quaternion");
   StageSummary s;
   s.code = stage.code();
   s.kind = stage.kind();
@@ -290,8 +290,8 @@ inline Trajectory sample_sequence(const Body& body, const std::vector<Stage>& st
   const char* fn = "sample_sequence";
   for (std::size_t k = 0; k < times.size(); ++k) {
     detail::require_finite(fn, "times", times[k]);
-    detail::require(k == 0 || times[k] >= times[k - 1], fn, "times must be ascending");
-    detail::require(times[k] >= 0, fn, "times must be >= 0 (seconds from the start of the sequence)");
+    DIVECORE_REQUIRE(k == 0 || times[k] >= times[k - 1], fn, "times must be ascending");
+    DIVECORE_REQUIRE(times[k] >= 0, fn, "times must be >= 0 (seconds from the start of the sequence)");
   }
   RunOptions integrated = options;
   integrated.exact_rigid = false;  // dense output comes from the integration
@@ -338,7 +338,7 @@ inline Trajectory sample_sequence(const Body& body, const std::vector<Stage>& st
     record(times[next], detail::start_state(L, q), static_cast<int>(stages.size() - 1), stage, stage.duration());
     ++next;
   }
-  detail::require(next == times.size(), fn, "times run past the end of the sequence (" + detail::format_value(offset) + " s)");
+  DIVECORE_REQUIRE(next == times.size(), fn, "times run past the end of the sequence (" + detail::format_value(offset) + " s)");
   return out;
 }
 

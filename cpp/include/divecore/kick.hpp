@@ -50,7 +50,7 @@ inline ArmPath arm_path(const std::string& code) {
   constexpr double pi = 3.14159265358979323846;
   ArmPath path{Shape(2), Shape(2)};
   const bool valid = code.size() == 2 && code.find_first_not_of("UDHL") == std::string::npos;
-  detail::require(valid, "arm_path", "arm code '" + code + "' is not two letters of U, D, H, L (left arm first)");
+  DIVECORE_REQUIRE(valid, "arm_path", "arm code '" + code + "' is not two letters of U, D, H, L (left arm first)");
   for (int k = 0; k < 2; ++k) {
     const char c = code[k];
     path.from[k] = (c == 'U' || c == 'L') ? pi : 0;

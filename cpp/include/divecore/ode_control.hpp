@@ -31,7 +31,7 @@ struct Tolerance {
       if (std::isfinite(v) && v > 0) continue;
       const std::string arg = uniform ? std::string(name) : std::string(name) + "[" + std::to_string(i) + "]";
       detail::require_finite(fn, arg.c_str(), v);
-      detail::require(false, fn, arg + " = " + detail::format_value(v) + " is outside (0, inf)");
+      DIVECORE_REQUIRE(false, fn, arg + " = " + detail::format_value(v) + " is outside (0, inf)");
     }
   }
 };
@@ -58,7 +58,7 @@ struct ControllerParameters {
   void validate(const char* fn) const {
     const auto check = [fn](bool ok, const char* arg, double v, const char* range) {
       detail::require_finite(fn, arg, v);
-      if (!ok) detail::require(false, fn, std::string(arg) + " = " + detail::format_value(v) + " is outside " + range);
+      if (!ok) DIVECORE_REQUIRE(false, fn, std::string(arg) + " = " + detail::format_value(v) + " is outside " + range);
     };
     check(safety > 0 && safety <= 1, "safety", safety, "(0, 1]");
     check(min_factor > 0 && min_factor <= 1, "min_factor", min_factor, "(0, 1]");

@@ -42,7 +42,7 @@ inline Eigen::Vector4d quaternion_product(const Eigen::Vector4d& a, const Eigen:
 /// paper's area (NOTES.md). Precondition: L not on the body z axis.
 inline Eigen::Matrix3d somersault_gauge(const Eigen::Vector3d& L) {
   const double rho = std::hypot(L.x(), L.y());
-  detail::require(rho > 0, "somersault_gauge", "L lies on the body z axis, where the gauge is singular");
+  DIVECORE_REQUIRE(rho > 0, "somersault_gauge", "L lies on the body z axis, where the gauge is singular");
   const double lambda = std::atan2(L.y(), L.x()), theta = std::atan2(L.z(), rho);
   const Eigen::Matrix3d rz = Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return rz * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()).toRotationMatrix() *

@@ -29,9 +29,24 @@ inline void require_in(bool ok, const char* fn, const char* arg, double v, const
   }
 }
 
-/// Throws std::invalid_argument with "fn: what" unless ok.
+/// Throws std::invalid_argument with "fn: what".
+[[noreturn]] inline void fail(const char* fn, const std::string& what) {
+  throw std::invalid_argument(std::string(fn) + ": " + what);
+}
+
+/// Throws std::invalid_argument with "fn: what" unless ok. (Use DIVECORE_REQUIRE where the
+/// message is built from pieces: it builds it only on failure, so hot paths do not allocate.)
 inline void require(bool ok, const char* fn, const std::string& what) {
-  if (!ok) throw std::invalid_argument(std::string(fn) + ": " + what);
+  if (!ok) fail(fn, what);
+}
+inline void require(bool ok, const char* fn, const char* what) {
+  if (!ok) fail(fn, what);
 }
 
 }  // namespace divecore::detail
+
+/// Throws std::invalid_argument("fn: what") unless ok; `what` is evaluated only on failure.
+#define DIVECORE_REQUIRE(ok, fn, what)                       \
+  do {                                                      \
+    if (!(ok)) ::divecore::detail::fail((fn), (what));      \
+  } while (0)

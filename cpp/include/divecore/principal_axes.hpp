@@ -23,7 +23,7 @@ struct PrincipalAxes {
 /// paper's arctan form when I_yy > I_zz). Otherwise the eigenvectors, ordered by descending
 /// moment, with each column's sign chosen so that R_p is as close to the identity as possible.
 inline PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia) {
-  detail::require(inertia.allFinite(), "principal_axes", "inertia must be finite");
+  DIVECORE_REQUIRE(inertia.allFinite(), "principal_axes", "inertia must be finite");
   PrincipalAxes out;
   if (inertia(0, 1) == 0 && inertia(0, 2) == 0 && inertia(1, 0) == 0 && inertia(2, 0) == 0) {
     const double p = 0.5 * std::atan2(2 * inertia(1, 2), inertia(1, 1) - inertia(2, 2));  // eq:p

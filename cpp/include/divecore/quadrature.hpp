@@ -14,7 +14,7 @@ struct GaussLegendre {
   std::vector<double> nodes, weights;
 
   explicit GaussLegendre(int n) : nodes(n), weights(n) {
-    detail::require(n >= 1, "GaussLegendre", "n must be at least 1");
+    DIVECORE_REQUIRE(n >= 1, "GaussLegendre", "n must be at least 1");
     const double pi = 3.14159265358979323846;
     for (int i = 0; i < (n + 1) / 2; ++i) {
       double x = std::cos(pi * (i + 0.75) / (n + 0.5));

@@ -39,16 +39,16 @@ class RigidOrbit {
  public:
   RigidOrbit(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& initial) {
     const char* fn = "RigidOrbit";
-    detail::require(inertia.allFinite() && initial.allFinite(), fn, "inertia and L must be finite");
+    DIVECORE_REQUIRE(inertia.allFinite() && initial.allFinite(), fn, "inertia and L must be finite");
     const PrincipalAxes axes = principal_axes(inertia);
-    detail::require(axes.moments[2] > 0, fn, "inertia must be positive definite");
-    detail::require(axes.moments[0] > axes.moments[1] && axes.moments[1] > axes.moments[2], fn,
+    DIVECORE_REQUIRE(axes.moments[2] > 0, fn, "inertia must be positive definite");
+    DIVECORE_REQUIRE(axes.moments[0] > axes.moments[1] && axes.moments[1] > axes.moments[2], fn,
                     "the principal moments must be distinct (J_x > J_y > J_z)");
     rotation_ = axes.rotation;
     j_ = axes.moments;
     const Eigen::Vector3d L = rotation_.transpose() * initial;
     l_ = L.norm();
-    detail::require(l_ > 0, fn, "L must be non-zero");
+    DIVECORE_REQUIRE(l_ > 0, fn, "L must be non-zero");
     const double jx = j_[0], jy = j_[1], jz = j_[2];
     const double x2 = L.x() * L.x(), y2 = L.y() * L.y(), z2 = L.z() * L.z();
     energy_ = 0.5 * (x2 / jx + y2 / jy + z2 / jz);
@@ -122,8 +122,8 @@ class RigidOrbit {
     detail::require_finite(fn, "l", momentum);
     detail::require_finite(fn, "c", phase_shift);
     detail::require_in(momentum > 0, fn, "l", momentum, "(0, inf)");
-    detail::require(sense == 1 || sense == -1, fn, "s must be +1 or -1");
-    detail::require(inertia.allFinite(), fn, "inertia must be finite");
+    DIVECORE_REQUIRE(sense == 1 || sense == -1, fn, "s must be +1 or -1");
+    DIVECORE_REQUIRE(inertia.allFinite(), fn, "inertia must be finite");
     const PrincipalAxes axes = principal_axes(inertia);
     const Eigen::Vector3d& j = axes.moments;
     const double l2 = momentum * momentum;

@@ -68,7 +68,7 @@ class TabulatedMove {
     const auto record = [&](const ode::DenseSegment<ScanState>& s) { steps.emplace_back(s.t_begin(), s.step()); };
     const ode::Result<ScanState> r =
         ode::integrate(rhs, 0.0, calibration, move.duration(), scan_options(options, l_, 0.25), record);
-    detail::require(r.status == ode::Status::success, "TabulatedMove", "the calibration run failed");
+    DIVECORE_REQUIRE(r.status == ode::Status::success, "TabulatedMove", "the calibration run failed");
     const auto node = [&](double t) {
       const ShapeState s = move.schedule()(t);
       const auto [inertia, shift] = body.inertia_and_momentum_shift(s.angle, s.rate);
@@ -168,19 +168,19 @@ inline ScanResult scan(const Body& body, const std::vector<Stage>& stages, const
                        bool summaries = false, bool integrals = true, const std::atomic<bool>* cancel = nullptr,
                        std::atomic<std::size_t>* progress = nullptr) {
   const char* fn = "scan";
-  detail::require(!stages.empty(), fn, "there are no stages");
-  detail::require(axes.size() == 1 || axes.size() == 2, fn, "a scan has one or two axes");
-  detail::require(threads >= 0, fn, "threads = " + std::to_string(threads) + " is outside [1, inf) (0: all cores)");
-  detail::require(L0.allFinite() && L0.norm() > 0, fn, "L0 must be finite and non-zero");
+  DIVECORE_REQUIRE(!stages.empty(), fn, "there are no stages");
+  DIVECORE_REQUIRE(axes.size() == 1 || axes.size() == 2, fn, "a scan has one or two axes");
+  DIVECORE_REQUIRE(threads >= 0, fn, "threads = " + std::to_string(threads) + " is outside [1, inf) (0: all cores)");
+  DIVECORE_REQUIRE(L0.allFinite() && L0.norm() > 0, fn, "L0 must be finite and non-zero");
   int first_varied = static_cast<int>(stages.size());
   bool tabulate = true;
   for (const ScanAxis& axis : axes) {
-    detail::require(!axis.values.empty(), fn, "a scan axis has no values");
+    DIVECORE_REQUIRE(!axis.values.empty(), fn, "a scan axis has no values");
     for (double v : axis.values) detail::require_finite(fn, "values", v);
     if (axis.parameter == ScanParameter::duration) {
-      detail::require(axis.stage >= 0 && axis.stage < static_cast<int>(stages.size()), fn,
+      DIVECORE_REQUIRE(axis.stage >= 0 && axis.stage < static_cast<int>(stages.size()), fn,
                       "stage index " + std::to_string(axis.stage) + " is outside [0, " + std::to_string(stages.size()) + ")");
-      detail::require(stages[axis.stage].kind() != StageKind::kick, fn, "a kick has no duration to scan");
+      DIVECORE_REQUIRE(stages[axis.stage].kind() != StageKind::kick, fn, "a kick has no duration to scan");
       for (double v : axis.values) detail::require_in(v >= 0, fn, "duration", v, "[0, inf)");
       first_varied = std::min(first_varied, axis.stage);
     } else {

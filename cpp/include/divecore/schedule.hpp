@@ -65,7 +65,7 @@ class ShapeSchedule {
   /// From `from` to `to` in `duration` (> 0) with `profile`.
   static ShapeSchedule move(const Shape& from, const Shape& to, double duration, Profile profile = Profile::cubic) {
     check_duration("ShapeSchedule.move", duration, true);
-    detail::require(from.size() == to.size(), "ShapeSchedule.move", "start and end shapes differ in dimension");
+    DIVECORE_REQUIRE(from.size() == to.size(), "ShapeSchedule.move", "start and end shapes differ in dimension");
     return ShapeSchedule(from, to, duration, profile);
   }
 

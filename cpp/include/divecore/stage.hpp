@@ -36,19 +36,19 @@ class Stage {
   /// Rest in the shape an arm code names (letters U, D only), for `duration` seconds.
   static Stage rest(const std::string& code, double duration) {
     const ArmPath path = arm_path(code);
-    detail::require(path.from == path.to, "Stage.rest", "'" + code + "' is a moving arm code; rest codes use U and D only");
+    DIVECORE_REQUIRE(path.from == path.to, "Stage.rest", "'" + code + "' is a moving arm code; rest codes use U and D only");
     return Stage(code, StageKind::rest, ShapeSchedule::rest(path.from, duration));
   }
   /// The move an arm code names (with H or L) over `duration` seconds, each arm along `profile`.
   static Stage move(const std::string& code, double duration, Profile profile = Profile::cubic) {
     const ArmPath path = arm_path(code);
-    detail::require(path.from != path.to, "Stage.move", "'" + code + "' is a rest arm code; moves use H or L");
+    DIVECORE_REQUIRE(path.from != path.to, "Stage.move", "'" + code + "' is a rest arm code; moves use H or L");
     return Stage(code, StageKind::move, ShapeSchedule::move(path.from, path.to, duration, profile));
   }
   /// The impulsive version of the move an arm code names (eq:tilt, eq:Lkick).
   static Stage kick(const std::string& code) {
     const ArmPath path = arm_path(code);
-    detail::require(path.from != path.to, "Stage.kick", "'" + code + "' is a rest arm code; kicks use H or L");
+    DIVECORE_REQUIRE(path.from != path.to, "Stage.kick", "'" + code + "' is a rest arm code; kicks use H or L");
     return Stage(code, StageKind::kick, ShapeSchedule::move(path.from, path.to, 1.0));
   }
   /// A rest, a move or a kick between arbitrary shapes (any body), named `name`.
