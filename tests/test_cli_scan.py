@@ -51,3 +51,36 @@ def test_scan_errors_are_one_line(argv, words):
     assert result.returncode != 0
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and words in lines[0] and "Traceback" not in result.stderr
+
+
+def test_ctrl_c_stops_cleanly_and_keeps_what_was_done(tmp_path):
+    import os
+    import select
+    import signal
+    import time
+
+    out = tmp_path / "partial.csv"
+    n = 5_000_000  # about a minute of work: it is interrupted after the first progress report
+    process = subprocess.Popen([sys.executable, "-m", "divecore", "scan", "e5", "--realistic", "-n", str(n), "--out",
+                                str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    seen = b""
+    deadline = time.monotonic() + 60
+    try:
+        while b"timings" not in seen and time.monotonic() < deadline:
+            ready, _, _ = select.select([process.stderr], [], [], 1.0)
+            if ready:
+                seen += os.read(process.stderr.fileno(), 4096)
+        assert b"timings" in seen, "no progress bar on stderr"
+        process.send_signal(signal.SIGINT)
+        stdout, stderr = process.communicate(timeout=60)
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.communicate()
+    stderr = (seen + stderr).decode()
+    assert process.returncode == 0, stderr
+    assert "interrupted after" in stderr and "Traceback" not in stderr
+    with out.open() as f:
+        rows = list(csv.DictReader(f))
+    assert 0 < len(rows) < n
+    assert all(float(r["E5"]) > 0 for r in rows[:: max(1, len(rows) // 50)])
