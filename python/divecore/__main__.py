@@ -114,6 +114,22 @@ def _scan(args: argparse.Namespace) -> str:
     return text.rstrip("\n")
 
 
+def _plot(args: argparse.Namespace) -> str:
+    from . import figures
+
+    if args.list:
+        return "\n".join(f"{name:12s} {(fn.__doc__ or '').strip().splitlines()[0]}" for name, fn in figures.FIGURES.items())
+    if args.name is None:
+        raise ValueError("name a figure (divecore plot --list shows them)")
+    if args.name not in figures.FIGURES:
+        raise ValueError(f"figure {args.name!r} is not one of {', '.join(figures.FIGURES)}")
+    out = args.out or f"{args.name}.png"
+    options = {k: v for k, v in (("somersaults", args.somersaults), ("twists", args.twists), ("l", args.l),
+                                  ("shape_time", args.shape_time)) if v is not None}
+    figures.render(args.name, out, dpi=args.dpi, **options)
+    return f"wrote {out}"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="divecore",
@@ -182,6 +198,22 @@ def build_parser() -> argparse.ArgumentParser:
     scan.add_argument("--out", help="write the CSV to this file instead of stdout")
     scan.add_argument("--quiet", action="store_true", help="no progress bar")
     scan.set_defaults(run=_scan)
+
+    plot = commands.add_parser(
+        "plot",
+        help="draw one of the paper's figures from divecore's computation (needs matplotlib: divecore[plot])",
+        description="Draw a figure of the paper (its label without fig:) for the 513XD or any dive divecore "
+        "can build, and save it as .png, .pdf or .svg.",
+    )
+    plot.add_argument("name", nargs="?", help="the figure, e.g. Lsphereall, E5slow (see --list)")
+    plot.add_argument("--list", action="store_true", help="list the figures")
+    plot.add_argument("--out", help="output file, .png, .pdf or .svg (default NAME.png)")
+    plot.add_argument("--somersaults", type=_positive(float), help="somersaults m of the dive shown (default 1.5)")
+    plot.add_argument("--twists", type=_positive(int), help="twists n of the dive shown (default 5)")
+    plot.add_argument("--l", type=_positive(float), help="angular momentum l in kg m^2/s (default 100)")
+    plot.add_argument("--shape-time", type=_positive(float), help="duration of each arm move in s (default 0.25)")
+    plot.add_argument("--dpi", type=_positive(int), default=150, help="resolution of a .png (default 150)")
+    plot.set_defaults(run=_plot)
     return parser
 
 
@@ -189,7 +221,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         print(args.run(args))
-    except (ValueError, TypeError, RuntimeError) as error:
+    except (ValueError, TypeError, RuntimeError, ImportError) as error:
         message = str(error).splitlines()[0] if str(error) else type(error).__name__
         print(f"divecore: error: {message}", file=sys.stderr)
         return 1

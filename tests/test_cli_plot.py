@@ -1,0 +1,37 @@
+"""`divecore plot`: every figure through the CLI, the list, and errors as one line."""
+
+import pytest
+
+pytest.importorskip("matplotlib")
+
+from divecore import figures  # noqa: E402
+from divecore.__main__ import main  # noqa: E402
+
+
+def test_list(capsys):
+    assert main(["plot", "--list"]) == 0
+    out = capsys.readouterr().out
+    for name in figures.FIGURES:
+        assert name in out
+
+
+@pytest.mark.parametrize("suffix", ["png", "svg", "pdf"])
+def test_plot_writes_a_file(tmp_path, capsys, suffix):
+    out = tmp_path / f"E5tk.{suffix}"
+    assert main(["plot", "E5tk", "--out", str(out), "--dpi", "40"]) == 0
+    assert out.stat().st_size > 1000
+    assert "wrote" in capsys.readouterr().out
+
+
+def test_plot_other_dive(tmp_path):
+    out = tmp_path / "ls.png"
+    assert main(["plot", "Lsphereall", "--twists", "4", "--somersaults", "2.5", "--out", str(out), "--dpi", "40"]) == 0
+    assert out.stat().st_size > 1000
+
+
+def test_plot_errors(capsys):
+    assert main(["plot", "nope"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "is not one of" in err[0]
+    assert main(["plot"]) == 1
+    assert main(["plot", "E5tk", "--out", "figure.bmp"]) == 1
