@@ -128,3 +128,10 @@ def test_bad_input():
         divecore.trajectory([Stage.rest("UU", 1.0)], [0.5, 0.1])
     with pytest.raises(ValueError, match="past the end"):
         divecore.trajectory([Stage.rest("UU", 1.0)], [0.5, 2.0])
+
+
+def test_run_from_a_pure_twist():
+    # L0 on the body z axis: the default orientation is the identity there (the gauge is singular).
+    run = divecore.run([Stage.rest("UU", 0.1)], [0.0, 0.0, -L])
+    np.testing.assert_allclose(run.end, [0, 0, -L], atol=1e-9 * L)
+    assert run.stages[0].energy == pytest.approx(L**2 / (2 * divecore.Body.frohlich().inertia(math.pi, math.pi)[2, 2]))

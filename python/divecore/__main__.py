@@ -126,6 +126,12 @@ def _plot(args: argparse.Namespace) -> str:
     out = args.out or f"{args.name}.png"
     options = {k: v for k, v in (("somersaults", args.somersaults), ("twists", args.twists), ("l", args.l),
                                   ("shape_time", args.shape_time)) if v is not None}
+    import inspect
+
+    accepted = inspect.signature(figures.FIGURES[args.name]).parameters
+    for key in options:
+        if key not in accepted:
+            raise ValueError(f"figure {args.name} takes no --{key.replace('_', '-')}")
     figures.render(args.name, out, dpi=args.dpi, **options)
     return f"wrote {out}"
 

@@ -22,7 +22,13 @@ def _start(body: Body | None, L0, l: float, orientation):
     L0 = np.asarray(L0, dtype=float)
     if L0.shape != (3,):
         raise ValueError(f"L0 must have shape (3,), got {L0.shape}")
-    q0 = _core.aligned_orientation(L0) if orientation is None else np.asarray(orientation, dtype=float)
+    if orientation is None:
+        # l along the spatial y axis with no somersault; on the body z axis (a pure twist) that gauge
+        # is singular, and the identity is used.
+        on_axis = np.hypot(L0[0], L0[1]) <= 1e-12 * np.linalg.norm(L0)
+        q0 = np.array([1.0, 0.0, 0.0, 0.0]) if on_axis else _core.aligned_orientation(L0)
+    else:
+        q0 = np.asarray(orientation, dtype=float)
     if q0.shape != (4,):
         raise ValueError(f"orientation must be a quaternion of shape (4,), got {q0.shape}")
     return body, L0, q0

@@ -23,6 +23,7 @@ import numpy as np
 
 from . import _core
 from ._core import Body, RigidOrbit
+from .body_figures import BODY_FIGURES
 
 __all__ = [
     "FIGURES",
@@ -740,6 +741,7 @@ FIGURES: dict[str, Callable] = {
     "twistorbit": twistorbit,
     "som2twi": som2twi,
 }
+FIGURES.update(BODY_FIGURES)  # fig:model, fig:equilibria, fig:fastkicks, fig:5stage, fig:9stage
 
 
 def render(name: str, path, *, dpi: float = 150, **options):

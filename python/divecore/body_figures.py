@@ -1,0 +1,519 @@
+"""The paper's figures of the athlete's body (fig:model, fig:equilibria, fig:fastkicks, fig:5stage,
+fig:9stage), drawn from divecore's body model.
+
+Every figure is a `matplotlib.figure.Figure` on the Agg canvas, built without pyplot (headless, no
+global state); matplotlib is imported only when a figure is drawn (``pip install 'divecore[plot]'``).
+
+* `BODY_FIGURES`: name -> function ("model", "equilibria", "fastkicks", "5stage", "9stage").
+* `render(name, path, **options)`: draw one and save it as .png, .pdf or .svg.
+* `pose(body, shape)`: the geometry a pose is drawn from (centres, rotations, joints, semi-axes).
+
+How the segments are drawn
+--------------------------
+Each segment B_i is drawn as its *equivalent uniform ellipsoid*: the solid ellipsoid of mass m_i
+whose principal moments are the segment's own (``Segment.inertia``, in F_i), i.e. semi-axes
+
+    a_x^2 = 5 / (2 m) (I_y + I_z - I_x),  a_y^2 = 5 / (2 m) (I_x + I_z - I_y),
+    a_z^2 = 5 / (2 m) (I_x + I_y - I_z),
+
+centred at C_i (``Body.centres``) with axes R_i e_k. This uses only what the dynamics uses (mass,
+centre of mass, principal moments; sec:model) and works for any `Body`; it is *not* the paper's
+tab:dimensions geometry (head sphere, torso cuboid, legs, cylindrical arms), whose solids are not
+centred in the segment frames the dynamics needs. For Frohlich's model the trunk (head, torso, both
+legs, which therefore are not omitted as in the paper's fig:model) is 0.20 x 0.38 x 2.03 m and each
+arm 0.10 x 0.10 x 0.86 m. Points of segment i in F_C are C_i + R_i x for x in F_i; R_i is the
+rotation about ``Segment.axis`` by ``direction * shape[coordinate]`` (R_l = R_x(alpha_l),
+R_r = R_x(-alpha_r)); the trunk has R_b = 1.
+
+F_C: x points to the athlete's front (cartwheel axis), y to the athlete's left (somersault axis),
+z to the head (twist axis). Pose strips (fastkicks, 5stage, 9stage) are front views, exact
+projections of the ellipsoids onto the (y, z) plane, seen from in front (+x); equilibria and model
+are 3-D.
+
+Drawn data
+----------
+Every figure stores the geometry it drew in ``fig.divecore_data`` (a dict; the keys are given in each
+docstring), so tests and users can check it: each pose is the dict returned by `pose` (``shape``,
+``name``, ``centres`` (n, 3), ``rotations`` (n, 3, 3), ``semi_axes`` (n, 3), ``joints``). The 2-D
+ellipses of the front views are `matplotlib.patches.Ellipse` patches whose ``center`` is (C_y, C_z).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable
+
+import numpy as np
+
+from ._core import Body
+
+__all__ = [
+    "BODY_FIGURES",
+    "equilibria",
+    "fastkicks",
+    "five_stage",
+    "kick_shapes",
+    "model",
+    "nine_stage",
+    "pose",
+    "render",
+    "semi_axes",
+    "strip",
+]
+
+PI = math.pi
+_SHAPES = {"UU": (PI, PI), "DU": (0.0, PI), "UD": (PI, 0.0), "DD": (0.0, 0.0)}
+_FORMATS = ("png", "pdf", "svg")
+# per arm letter: (start position, end position); U up, D down, H raised, L lowered
+_ARM_MOVES = {"U": ("U", "U"), "D": ("D", "D"), "H": ("D", "U"), "L": ("U", "D")}
+_SEGMENT_COLORS = ("0.80", "C0", "C1")
+_BACK = "0.1"
+
+
+# --------------------------------------------------------------------------------------------------
+# matplotlib, lazily
+
+
+def _figure(**kwargs):
+    """A new Figure on the Agg canvas (no pyplot)."""
+    try:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+    except ImportError as error:  # pragma: no cover - exercised only without matplotlib
+        raise ImportError("plots need matplotlib: pip install 'divecore[plot]'") from error
+    fig = Figure(**kwargs)
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def _add_3d(fig, *args):
+    try:
+        import mpl_toolkits.mplot3d  # noqa: F401  (registers the 3-D projection)
+    except ImportError as error:  # pragma: no cover
+        raise ImportError("plots need matplotlib: pip install 'divecore[plot]'") from error
+    return fig.add_subplot(*args, projection="3d")
+
+
+# --------------------------------------------------------------------------------------------------
+# Geometry
+
+
+def _body(body) -> Body:
+    return Body.frohlich() if body is None else body
+
+
+def _shape(shape) -> tuple[str, tuple[float, float]]:
+    """(name, (alpha_l, alpha_r)) of a shape given by its code ("DU": left down, right up) or angles."""
+    if isinstance(shape, str):
+        if shape not in _SHAPES:
+            raise ValueError(f"shape {shape!r} is not one of {', '.join(_SHAPES)} (or give (alpha_l, alpha_r))")
+        return shape, _SHAPES[shape]
+    al, ar = (float(a) for a in shape)
+    return f"({al:.3g}, {ar:.3g})", (al, ar)
+
+
+def _rotation(axis, angle: float) -> np.ndarray:
+    """Rotation by `angle` about the unit vector `axis` (Rodrigues); equals rotation_x for e_x."""
+    k = np.asarray(axis, dtype=float)
+    k = k / np.linalg.norm(k)
+    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * K + (1.0 - math.cos(angle)) * (K @ K)
+
+
+def semi_axes(segment) -> np.ndarray:
+    """Semi-axes (m) along the segment's own x, y, z of the uniform solid ellipsoid with the segment's
+    mass and principal moments: a_x^2 = 5 / (2 m) (I_y + I_z - I_x), and cyclically."""
+    I = np.diag(np.asarray(segment.inertia, dtype=float))  # noqa: E741
+    m = float(segment.mass)
+    sq = 5.0 / (2.0 * m) * (I.sum() - 2.0 * I)
+    if np.any(sq <= 0):
+        raise ValueError(f"segment {segment.name!r}: moments {I} violate the triangle inequality")
+    return np.sqrt(sq)
+
+
+def pose(body: Body | None = None, shape="DU") -> dict:
+    """The geometry of `body` in `shape` (a code such as "DU" or (alpha_l, alpha_r)) in F_C:
+
+    ``centres`` (n, 3) = body.centres(*shape); ``rotations`` (n, 3, 3) R_i; ``semi_axes`` (n, 3);
+    ``names``; ``joints``: one dict per non-root segment i with ``child``, ``parent``, ``from_parent``
+    = C_p + R_p J~_p^i and ``from_self`` = C_i + R_i J~_i^p (the joint condition eq:jointcond says
+    they are the same point), ``vector_parent`` = R_p J~_p^i, ``vector_self`` = R_i J~_i^p.
+    """
+    body = _body(body)
+    name, angles = _shape(shape)
+    segments = list(body.segments)
+    centres = np.asarray(body.centres(*angles), dtype=float)
+    rotations = []
+    for s in segments:
+        if s.parent < 0:
+            rotations.append(np.eye(3))
+        else:
+            rotations.append(_rotation(s.axis, float(s.direction) * angles[s.coordinate]))
+    rotations = np.array(rotations)
+    joints = []
+    for i, s in enumerate(segments):
+        if s.parent < 0:
+            continue
+        p = s.parent
+        vp = rotations[p] @ np.asarray(s.joint_on_parent, dtype=float)
+        vs = rotations[i] @ np.asarray(s.joint_on_self, dtype=float)
+        joints.append({"child": i, "parent": p, "vector_parent": vp, "vector_self": vs,
+                       "from_parent": centres[p] + vp, "from_self": centres[i] + vs})
+    return {"shape": angles, "name": name, "names": [s.name for s in segments], "centres": centres,
+            "rotations": rotations, "semi_axes": np.array([semi_axes(s) for s in segments]),
+            "joints": joints}
+
+
+def _ellipsoid_mesh(centre, R, a, n=24):
+    """(X, Y, Z, local_x) of the ellipsoid C + R diag(a) u, |u| = 1, on an n x n/2 mesh."""
+    u = np.linspace(0.0, 2.0 * PI, n + 1)
+    v = np.linspace(0.0, PI, n // 2 + 1)
+    local = np.stack([np.outer(np.cos(u), np.sin(v)) * a[0], np.outer(np.sin(u), np.sin(v)) * a[1],
+                      np.outer(np.ones_like(u), np.cos(v)) * a[2]], axis=-1)
+    world = centre + local @ R.T
+    return world[..., 0], world[..., 1], world[..., 2], local[..., 0]
+
+
+def _projected_ellipse(centre, R, a):
+    """Exact projection of the ellipsoid onto the (y, z) plane: (centre (y, z), width, height, angle deg)."""
+    P = R[1:, :] * a  # rows y, z of R diag(a)
+    M = P @ P.T
+    w, V = np.linalg.eigh(M)
+    major = V[:, 1]
+    angle = math.degrees(math.atan2(major[1], major[0]))
+    return (float(centre[1]), float(centre[2])), 2.0 * math.sqrt(w[1]), 2.0 * math.sqrt(max(w[0], 0.0)), angle
+
+
+# --------------------------------------------------------------------------------------------------
+# Drawing
+
+
+def _draw_3d(ax, geometry, alpha=0.35, back=False, n=24):
+    """The segments as ellipsoid surfaces; with `back` the trunk's back half (local x < 0) is dark."""
+    from matplotlib.colors import to_rgba
+
+    for i, (C, R, a) in enumerate(zip(geometry["centres"], geometry["rotations"], geometry["semi_axes"])):
+        X, Y, Z, lx = _ellipsoid_mesh(C, R, a, n)
+        color = _SEGMENT_COLORS[i % len(_SEGMENT_COLORS)]
+        if back and i == 0:
+            face = 0.25 * (lx[:-1, :-1] + lx[1:, :-1] + lx[:-1, 1:] + lx[1:, 1:])
+            colors = np.empty(X.shape + (4,))
+            colors[:] = to_rgba(color, alpha)
+            colors[:-1, :-1][face < 0] = to_rgba(_BACK, max(alpha, 0.8))
+            ax.plot_surface(X, Y, Z, facecolors=colors, linewidth=0, shade=False)
+        else:
+            ax.plot_surface(X, Y, Z, color=color, alpha=alpha, linewidth=0, shade=True)
+
+
+def _equal_3d(ax, points, pad=0.1):
+    points = np.asarray(points, dtype=float).reshape(-1, 3)
+    lo, hi = points.min(0), points.max(0)
+    mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo).max() + pad
+    ax.set_xlim(mid[0] - half, mid[0] + half)
+    ax.set_ylim(mid[1] - half, mid[1] + half)
+    ax.set_zlim(mid[2] - half, mid[2] + half)
+    ax.set_box_aspect((1, 1, 1), zoom=0.88)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_zlabel("z (m)")
+
+
+def _extent(geometry) -> np.ndarray:
+    """Corner points of boxes that contain every segment (for the axis limits)."""
+    pts = []
+    for C, a in zip(geometry["centres"], geometry["semi_axes"]):
+        r = float(np.max(a))
+        pts += [C - r, C + r]
+    return np.array(pts)
+
+
+def _draw_front(ax, geometry, labels=True):
+    """Front view (seen from +x): each segment's exact (y, z) projection as an Ellipse, the centres of
+    mass as dots, the joints as small circles. Axes in metres with equal aspect."""
+    from matplotlib.patches import Ellipse
+
+    for i, (C, R, a) in enumerate(zip(geometry["centres"], geometry["rotations"], geometry["semi_axes"])):
+        centre, width, height, angle = _projected_ellipse(C, R, a)
+        ax.add_patch(Ellipse(centre, width, height, angle=angle, facecolor=_SEGMENT_COLORS[i % 3],
+                             edgecolor="k", linewidth=0.6, alpha=0.9, zorder=1 + i))
+        ax.plot([C[1]], [C[2]], "k.", markersize=3, zorder=10)
+    for j in geometry["joints"]:
+        ax.plot([j["from_self"][1]], [j["from_self"][2]], "o", markerfacecolor="w", markeredgecolor="k",
+                markersize=3, zorder=11)
+    ext = _extent(geometry)
+    ax.set_xlim(-0.6, 0.6)
+    ax.set_ylim(min(-1.2, ext[:, 2].min() - 0.05), max(1.3, ext[:, 2].max() + 0.05))
+    ax.set_aspect("equal")
+    if labels:
+        ax.set_xlabel("y (m)", fontsize=7)
+        ax.set_ylabel("z (m)", fontsize=7)
+    ax.tick_params(labelsize=6)
+
+
+def _arrow(ax, start, vector, **kwargs):
+    s = np.asarray(start, dtype=float)
+    v = np.asarray(vector, dtype=float)
+    ax.quiver(s[0], s[1], s[2], v[0], v[1], v[2], arrow_length_ratio=kwargs.pop("ratio", 0.15), **kwargs)
+
+
+# --------------------------------------------------------------------------------------------------
+# fig:model
+
+
+def model(shape="DU", body: Body | None = None, frame_offset=(0.0, 0.75, -0.55), triad=0.2, **_ignored):
+    """fig:model: (a) the segments B_i (equivalent ellipsoids), their local frames F_i (axis triads of
+    length `triad` m at each centre of mass, x red, y green, z blue) and the overall frame F_C (dashed
+    triad, its origin moved by `frame_offset` m for clarity, as the paper's caption says); (b) the
+    centre-of-mass vectors C_i (solid arrows from the true origin of F_C) and the joint vectors
+    (dashed arrows from each centre of mass to its shoulder: J~_b^i from C_b, R_i J~_i^b from C_i).
+
+    ``fig.divecore_data``: ``pose`` (see `pose`); ``frame_origin`` (the drawn, offset origin of F_C);
+    ``com_arrows`` [(start, vector)] one per segment, ending at C_i; ``joint_arrows``
+    [(start, vector, child, side)] with side "parent" or "self", ending at the shoulder.
+    """
+    body = _body(body)
+    g = pose(body, shape)
+    fig = _figure(figsize=(11.0, 5.6), layout="constrained")
+    names = [r"$B_b$", r"$B_l$", r"$B_r$"]
+    frames = [r"$\mathcal{F}_b$", r"$\mathcal{F}_l$", r"$\mathcal{F}_r$"]
+    origin = np.asarray(frame_offset, dtype=float)
+
+    ax = _add_3d(fig, 1, 2, 1)
+    _draw_3d(ax, g, alpha=0.25)
+    for i, (C, R) in enumerate(zip(g["centres"], g["rotations"])):
+        for k, color in enumerate(("r", "g", "b")):
+            _arrow(ax, C, triad * R[:, k], color=color, linewidth=1.2)
+        ax.text(*(C + np.array([0.0, 0.05, 0.05])), frames[i % 3], fontsize=9)
+        ax.text(*(C + R @ np.array([0.0, 0.0, -0.9 * g["semi_axes"][i][2]])), names[i % 3], fontsize=9)
+    for k, color in enumerate(("r", "g", "b")):
+        _arrow(ax, origin, 1.5 * triad * np.eye(3)[:, k], color=color, linewidth=1.2, linestyle="--")
+        ax.text(*(origin + 1.65 * triad * np.eye(3)[:, k]), "xyz"[k], fontsize=8, color=color)
+    ax.text(*(origin + np.array([0.0, 0.03, -0.08])), r"$\mathcal{F}_C$ (moved)", fontsize=9)
+    _equal_3d(ax, np.vstack([_extent(g), origin[None, :]]))
+    ax.view_init(elev=15, azim=30)
+    ax.set_title(f"(a) segments $B_i$, frames $\\mathcal{{F}}_i$ and $\\mathcal{{F}}_C$ (dashed), shape {g['name']}",
+                 fontsize=9)
+
+    ax = _add_3d(fig, 1, 2, 2)
+    _draw_3d(ax, g, alpha=0.12)
+    com_arrows, joint_arrows = [], []
+    zero = np.zeros(3)
+    for i, C in enumerate(g["centres"]):
+        _arrow(ax, zero, C, color="k", linewidth=1.5, ratio=0.1)
+        com_arrows.append((zero, C.copy()))
+        ax.text(*(0.5 * C + np.array([0.0, 0.03, 0.0])), rf"$\mathbf{{C}}_{'blr'[i % 3]}$", fontsize=9)
+    for j in g["joints"]:
+        c, p = j["child"], j["parent"]
+        _arrow(ax, g["centres"][p], j["vector_parent"], color="C2", linestyle="--", linewidth=1.3, ratio=0.1)
+        _arrow(ax, g["centres"][c], j["vector_self"], color="C3", linestyle="--", linewidth=1.3, ratio=0.1)
+        joint_arrows.append((g["centres"][p].copy(), j["vector_parent"].copy(), c, "parent"))
+        joint_arrows.append((g["centres"][c].copy(), j["vector_self"].copy(), c, "self"))
+        ax.plot(*[[v] for v in j["from_self"]], "o", color="k", markersize=3)
+    ax.plot([0.0], [0.0], [0.0], "k+", markersize=8)
+    ax.text(0.0, 0.03, -0.06, "O", fontsize=8)
+    ax.plot([], [], "k-", label=r"$\mathbf{C}_i$")
+    ax.plot([], [], "--", color="C2", label=r"$\tilde{\mathbf{J}}_b^i$ (from $\mathbf{C}_b$)")
+    ax.plot([], [], "--", color="C3", label=r"$R_i\tilde{\mathbf{J}}_i^b$ (from $\mathbf{C}_i$)")
+    ax.legend(fontsize=7, loc="upper left")
+    _equal_3d(ax, _extent(g))
+    ax.view_init(elev=15, azim=30)
+    ax.set_title(r"(b) centre-of-mass vectors $\mathbf{C}_i$ (solid), joint vectors (dashed)", fontsize=9)
+    fig.suptitle(f"fig:model  three-segment body, shape {g['name']}", fontsize=10)
+    fig.divecore_data = {"pose": g, "frame_origin": origin, "com_arrows": com_arrows, "joint_arrows": joint_arrows}
+    return fig
+
+
+# --------------------------------------------------------------------------------------------------
+# fig:equilibria
+
+
+def equilibria(shape="UU", body: Body | None = None, l: float = 1.0, **_ignored):  # noqa: E741
+    """fig:equilibria: the steady rotations about the principal axes of I(shape) (J_x > J_y > J_z):
+    (a) cartwheel, L along the J_x axis; (b) somersault, J_y; (c) twist, J_z. For shape UU these are
+    the body x, y, z axes (the paper's L = (l,0,0), (0,l,0), (0,0,l)); for other shapes they are
+    rotated by R_p (eq:p). The body is drawn with its back (trunk, local x < 0) dark, the rotation axis
+    as a dotted line, L as a thick arrow (length drawn 0.9 m; its units are kg m^2/s) and the sense of
+    rotation (counterclockwise about L) as an arc.
+
+    ``fig.divecore_data``: ``pose``; ``axes`` (3, 3) the unit principal axes (rows: cartwheel,
+    somersault, twist) in F_C; ``moments`` (J_x, J_y, J_z) in kg m^2; ``L`` (3, 3) = l * axes.
+    """
+    body = _body(body)
+    g = pose(body, shape)
+    p, J = body.principal(*g["shape"])
+    Rp = _rotation((1.0, 0.0, 0.0), float(p))
+    axes = Rp.T.copy()  # rows: principal axes
+    fig = _figure(figsize=(12.0, 4.8), layout="constrained")
+    titles = ("Cartwheel", "Somersault", "Twist")
+    ext = _extent(g)
+    for k in range(3):
+        ax = _add_3d(fig, 1, 3, k + 1)
+        _draw_3d(ax, g, alpha=1.0, back=True, n=28)
+        e = axes[k]
+        ax.plot(*np.stack([-1.2 * e, 1.2 * e]).T, ":", color="k", linewidth=1.0)
+        _arrow(ax, np.zeros(3), 0.9 * e, color="C3", linewidth=2.5, ratio=0.15)
+        ax.text(*(0.95 * e + 0.05), r"$\mathbf{L}$", color="C3", fontsize=11)
+        # counterclockwise arc about e, radius 0.35 m, at 0.6 m along e
+        u = np.cross(e, [0.0, 0.0, 1.0] if abs(e[2]) < 0.9 else [1.0, 0.0, 0.0])
+        u /= np.linalg.norm(u)
+        w = np.cross(e, u)
+        t = np.linspace(0.0, 1.6 * PI, 60)
+        arc = 0.6 * e + 0.35 * (np.outer(np.cos(t), u) + np.outer(np.sin(t), w))
+        ax.plot(*arc.T, color="C3", linewidth=1.2)
+        _arrow(ax, arc[-2], 3.0 * (arc[-1] - arc[-2]), color="C3", ratio=0.9, linewidth=1.2)
+        _equal_3d(ax, np.vstack([ext, 1.2 * e, -1.2 * e]), pad=0.02)
+        ax.view_init(elev=15, azim=-60)
+        vec = ", ".join("l" if i == k else "0" for i in range(3))
+        frame = "" if abs(p) < 1e-12 else r" in $\mathcal{F}_P$"
+        ax.set_title(f"({'abc'[k]}) {titles[k]} " + rf"$\mathbf{{L}} = ({vec})^t${frame}" + "\n"
+                     + rf"$J_{'xyz'[k]}$ = {J[k]:.3f} kg m$^2$", fontsize=9)
+    fig.suptitle(f"fig:equilibria  steady rotations, shape {g['name']} (back shaded dark)", fontsize=10)
+    fig.divecore_data = {"pose": g, "axes": axes, "moments": np.asarray(J, dtype=float), "L": l * axes}
+    return fig
+
+
+# --------------------------------------------------------------------------------------------------
+# Arm codes
+
+
+def kick_shapes(code: str) -> tuple[str, str]:
+    """Start and end shape codes of the arm code `code` (left letter first): U stays up, D stays down,
+    H is raised (D -> U), L is lowered (U -> D). E.g. "LU" -> ("UU", "DU")."""
+    if len(code) != 2 or any(c not in _ARM_MOVES for c in code):
+        raise ValueError(f"arm code {code!r} is not two of the letters U, D, H, L")
+    start = "".join(_ARM_MOVES[c][0] for c in code)
+    end = "".join(_ARM_MOVES[c][1] for c in code)
+    return start, end
+
+
+def _tilt_label(code: str, theta: float) -> str:
+    moving = sum(c in "HL" for c in code)
+    symbol = r"\mathcal{X}" if moving == 1 else r"\mathcal{Y}"
+    sign = "-" if theta < 0 else ""
+    return (rf"$\mathbf{{L}}_+ = \mathcal{{R}}_x({sign}{symbol})\mathbf{{L}}_-$" + "\n"
+            + rf"$\Theta$ = {theta:+.3f}" + f" rad ({'-' if theta < 0 else ''}{'X' if moving == 1 else 'Y'}"
+            + f" = {theta:.3f})")
+
+
+# --------------------------------------------------------------------------------------------------
+# fig:fastkicks
+
+
+KICKS = ("LU", "UL", "LH", "HU", "UH", "HL")
+
+
+def fastkicks(body: Body | None = None, kicks=KICKS, **_ignored):
+    """fig:fastkicks: for each impulsive shape change (the paper's LU, UL, LH, HU, UH, HL) the start and
+    end poses (front views) with an arrow between them, the rotation L_+ = R_x(+-X or +-Y) L_- as the
+    paper's subcaptions write it, and the tilt Theta = body.tilt(code) (eq:tilt) to 3 decimals.
+
+    ``fig.divecore_data``: ``kicks`` = [{"code", "start", "end" (poses), "tilt", "label"}].
+    """
+    body = _body(body)
+    kicks = tuple(kicks)
+    rows = math.ceil(len(kicks) / 3)
+    fig = _figure(figsize=(10.5, 3.9 * rows), layout="constrained")
+    subfigs = np.atleast_1d(fig.subfigures(rows, 3)).ravel()
+    data = []
+    for n, code in enumerate(kicks):
+        start, end = kick_shapes(code)
+        theta = float(body.tilt(code))
+        g0, g1 = pose(body, start), pose(body, end)
+        sub = subfigs[n]
+        ax0, ax1 = sub.subplots(1, 2, sharey=True)
+        _draw_front(ax0, g0)
+        _draw_front(ax1, g1)
+        ax1.set_ylabel("")
+        ax0.set_title(f"before: {start}", fontsize=8)
+        ax1.set_title(f"after: {end}", fontsize=8)
+        ax0.annotate(code, xy=(0.0, 0.55), xytext=(1.0, 0.55), xycoords=ax1.transAxes,
+                     textcoords=ax0.transAxes, ha="left", va="center", fontsize=9,
+                     arrowprops={"arrowstyle": "->", "linewidth": 1.2})
+        label = _tilt_label(code, theta)
+        sub.suptitle(f"({'abcdefghijkl'[n % 12]}) {code} fast-kick", fontsize=9)
+        sub.supxlabel(label, fontsize=8)
+        data.append({"code": code, "start": g0, "end": g1, "tilt": theta, "label": label})
+    X = abs(float(body.tilt("LU")))
+    Y = abs(float(body.tilt("HL")))
+    fig.suptitle(rf"fig:fastkicks  tilt of impulsive shape changes, $\mathcal{{X}}$ = {X:.3f}, "
+                 rf"$\mathcal{{Y}}$ = {Y:.3f} rad", fontsize=10)
+    fig.divecore_data = {"kicks": data, "X": X, "Y": Y}
+    return fig
+
+
+# --------------------------------------------------------------------------------------------------
+# fig:5stage, fig:9stage
+
+
+def strip(moves, start="UU", body: Body | None = None, title: str = "", **_ignored):
+    """A strip of poses: `start`, then the shape after each arm code in `moves`, with the codes as
+    arrows between the poses (the layout of the paper's fig:5stage / fig:9stage tables). Each code
+    must start from the current shape. Pose k is stage 2k + 1 of the dive, move k stage 2k + 2.
+
+    ``fig.divecore_data``: ``shapes`` (codes of the poses), ``moves``, ``poses`` (see `pose`).
+    """
+    body = _body(body)
+    shapes = [start]
+    for code in moves:
+        s, e = kick_shapes(code)
+        if s != shapes[-1]:
+            raise ValueError(f"move {code} starts from {s}, but the athlete is in {shapes[-1]}")
+        shapes.append(e)
+    poses = [pose(body, s) for s in shapes]
+    n = len(shapes)
+    ratios = [1.0 if k % 2 == 0 else 0.6 for k in range(2 * n - 1)]
+    fig = _figure(figsize=(1.6 * n + 0.9 * (n - 1) + 0.6, 3.6), layout="constrained")
+    gs = fig.add_gridspec(1, 2 * n - 1, width_ratios=ratios)
+    first = None
+    for k in range(2 * n - 1):
+        if k % 2 == 0:
+            ax = fig.add_subplot(gs[0, k], sharey=first)
+            _draw_front(ax, poses[k // 2])
+            if first is None:
+                first = ax
+            else:
+                ax.set_ylabel("")
+            ax.set_title(f"{shapes[k // 2]}\nstage {k + 1}", fontsize=9)
+        else:
+            ax = fig.add_subplot(gs[0, k])
+            ax.set_axis_off()
+            ax.annotate("", xy=(0.95, 0.5), xytext=(0.05, 0.5), xycoords="axes fraction",
+                        arrowprops={"arrowstyle": "->", "linewidth": 1.5})
+            ax.text(0.5, 0.56, moves[k // 2], ha="center", va="bottom", transform=ax.transAxes, fontsize=10)
+            ax.text(0.5, 0.44, f"stage {k + 1}", ha="center", va="top", transform=ax.transAxes, fontsize=7)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.divecore_data = {"shapes": shapes, "moves": list(moves), "poses": poses}
+    return fig
+
+
+def five_stage(body: Body | None = None, **_ignored):
+    """fig:5stage: UU -LU-> DU -HU-> UU, the simplest 5-stage twisting somersault (see `strip`)."""
+    return strip(("LU", "HU"), "UU", body, "fig:5stage  simplest 5-stage dive mechanics")
+
+
+def nine_stage(body: Body | None = None, **_ignored):
+    """fig:9stage: UU -LU-> DU -HL-> UD -LH-> DU -HU-> UU, the 9-stage dive (see `strip`)."""
+    return strip(("LU", "HL", "LH", "HU"), "UU", body, "fig:9stage  9-stage dive for more twists")
+
+
+# --------------------------------------------------------------------------------------------------
+
+BODY_FIGURES: dict[str, Callable] = {
+    "model": model,
+    "equilibria": equilibria,
+    "fastkicks": fastkicks,
+    "5stage": five_stage,
+    "9stage": nine_stage,
+}
+
+
+def render(name: str, path, *, dpi: float = 150, **options):
+    """Draw body figure `name` (a key of BODY_FIGURES) and save it to `path` (.png, .pdf or .svg);
+    the same as divecore.figures.render. Returns the Figure."""
+    if name not in BODY_FIGURES:
+        raise ValueError(f"figure {name!r} is not one of {', '.join(BODY_FIGURES)}")
+    from .figures import render as render_figure
+
+    return render_figure(name, path, dpi=dpi, **options)

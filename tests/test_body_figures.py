@@ -1,0 +1,192 @@
+"""The body figures (fig:model, fig:equilibria, fig:fastkicks, fig:5stage, fig:9stage): each renders
+headless to a non-uniform PNG, and the geometry it drew (``fig.divecore_data``) is the body model's."""
+
+import io
+import math
+
+import numpy as np
+import pytest
+
+pytest.importorskip("matplotlib")
+
+import divecore  # noqa: E402
+from divecore import body_figures  # noqa: E402
+
+PI = math.pi
+SHAPES = {"UU": (PI, PI), "DU": (0.0, PI), "UD": (PI, 0.0), "DD": (0.0, 0.0)}
+
+
+@pytest.fixture(scope="module")
+def body():
+    return divecore.Body.frohlich()
+
+
+@pytest.fixture(scope="module")
+def figs():
+    return {name: f() for name, f in body_figures.BODY_FIGURES.items()}
+
+
+def _assert_not_uniform(fig):
+    from matplotlib.image import imread
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=50)
+    data = buf.getvalue()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    img = imread(io.BytesIO(data))
+    flat = img.reshape(-1, img.shape[-1])
+    assert img.shape[0] > 50 and img.shape[1] > 50
+    assert np.ptp(flat, axis=0).max() > 0.5
+    assert len(np.unique(flat[:, :3], axis=0)) > 20
+
+
+def _poses(name, data):
+    if name == "model" or name == "equilibria":
+        return [data["pose"]]
+    if name == "fastkicks":
+        return [p for k in data["kicks"] for p in (k["start"], k["end"])]
+    return data["poses"]
+
+
+def test_registry():
+    assert list(body_figures.BODY_FIGURES) == ["model", "equilibria", "fastkicks", "5stage", "9stage"]
+
+
+@pytest.mark.parametrize("name", ["model", "equilibria", "fastkicks", "5stage", "9stage"])
+def test_renders_and_labels(figs, name):
+    from matplotlib.figure import Figure
+
+    fig = figs[name]
+    assert isinstance(fig, Figure)
+    _assert_not_uniform(fig)
+    for ax in fig.axes:
+        if not ax.axison:
+            continue
+        assert "(m)" in ax.get_xlabel()
+        if hasattr(ax, "get_zlabel"):
+            assert "(m)" in ax.get_ylabel() and "(m)" in ax.get_zlabel()
+
+
+@pytest.mark.parametrize("name", ["model", "equilibria", "fastkicks", "5stage", "9stage"])
+def test_drawn_centres_and_joint_condition(figs, body, name):
+    segments = body.segments
+    for g in _poses(name, figs[name].divecore_data):
+        al, ar = g["shape"]
+        C = g["centres"]
+        np.testing.assert_allclose(C, body.centres(al, ar), rtol=0, atol=1e-15)
+        R = g["rotations"]
+        np.testing.assert_allclose(R[0], np.eye(3), atol=0)
+        np.testing.assert_allclose(R[1], divecore.rotation_x(al), atol=1e-15)
+        np.testing.assert_allclose(R[2], divecore.rotation_x(-ar), atol=1e-15)
+        # eq:jointcond on the drawn geometry: C_i + R_i J~_i^b = C_b + J~_b^i
+        for i in (1, 2):
+            s = segments[i]
+            lhs = C[i] + R[i] @ np.asarray(s.joint_on_self)
+            rhs = C[0] + np.asarray(s.joint_on_parent)
+            np.testing.assert_allclose(lhs, rhs, rtol=0, atol=1e-12)
+        assert len(g["joints"]) == 2
+        for j in g["joints"]:
+            np.testing.assert_allclose(j["from_self"], j["from_parent"], rtol=0, atol=1e-12)
+        # total centre of mass at the origin of F_C (eq:Cb)
+        m = np.array([s.mass for s in segments])
+        np.testing.assert_allclose(m @ C, 0.0, atol=1e-12)
+
+
+def test_front_view_ellipses_are_at_the_centres(figs, body):
+    from matplotlib.patches import Ellipse
+
+    fig = figs["9stage"]
+    pose_axes = [ax for ax in fig.axes if ax.axison]
+    poses = fig.divecore_data["poses"]
+    assert len(pose_axes) == len(poses)
+    for ax, g in zip(pose_axes, poses):
+        centres = np.array([p.center for p in ax.patches if isinstance(p, Ellipse)])
+        np.testing.assert_allclose(centres, body.centres(*g["shape"])[:, 1:], atol=1e-15)
+
+
+def test_semi_axes_reproduce_the_moments(body):
+    for s in body.segments:
+        a = body_figures.semi_axes(s)
+        I = s.mass / 5.0 * np.array([a[1] ** 2 + a[2] ** 2, a[0] ** 2 + a[2] ** 2, a[0] ** 2 + a[1] ** 2])  # noqa: E741
+        np.testing.assert_allclose(I, np.diag(s.inertia), rtol=1e-12)
+
+
+def test_model_arrows(figs):
+    data = figs["model"].divecore_data
+    g = data["pose"]
+    for (start, vector), C in zip(data["com_arrows"], g["centres"]):
+        np.testing.assert_array_equal(start, 0.0)
+        np.testing.assert_allclose(start + vector, C, atol=0)
+    ends = {}
+    for start, vector, child, side in data["joint_arrows"]:
+        ends.setdefault(child, []).append(start + vector)
+    assert sorted(ends) == [1, 2]
+    for a, b in ends.values():
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-12)
+    assert np.linalg.norm(data["frame_origin"]) > 0.3  # F_C drawn moved, as the caption says
+    np.testing.assert_allclose(g["shape"], SHAPES["DU"])
+
+
+def test_equilibria_axes(figs, body):
+    data = figs["equilibria"].divecore_data
+    np.testing.assert_allclose(data["pose"]["shape"], SHAPES["UU"])
+    np.testing.assert_allclose(np.abs(data["axes"]), np.eye(3), atol=1e-12)  # UU: principal = body axes
+    J = np.diag(body.inertia(PI, PI))
+    np.testing.assert_allclose(data["moments"], J, rtol=1e-12)
+    assert data["moments"][0] > data["moments"][1] > data["moments"][2]
+    # another shape: the axes are the eigenvectors of I
+    d = body_figures.equilibria("DU").divecore_data
+    I = body.inertia(0.0, PI)  # noqa: E741
+    for e, Jk in zip(d["axes"], d["moments"]):
+        np.testing.assert_allclose(I @ e, Jk * e, atol=1e-12)
+
+
+def test_fastkicks_labels(figs, body):
+    fig = figs["fastkicks"]
+    data = fig.divecore_data
+    assert [k["code"] for k in data["kicks"]] == ["LU", "UL", "LH", "HU", "UH", "HL"]
+    expected = {"LU": ("UU", "DU", "-X"), "UL": ("UU", "UD", "X"), "LH": ("UD", "DU", "-Y"),
+                "HU": ("DU", "UU", "X"), "UH": ("UD", "UU", "-X"), "HL": ("DU", "UD", "Y")}
+    texts = [t.get_text() for t in fig.findobj(lambda a: hasattr(a, "get_text"))]
+    for k in data["kicks"]:
+        start, end, rot = expected[k["code"]]
+        assert (k["start"]["name"], k["end"]["name"]) == (start, end)
+        theta = body.tilt(k["code"])
+        assert k["tilt"] == theta
+        assert f"{theta:+.3f}" in k["label"] and f"({rot} = {theta:.3f})" in k["label"]
+        sym = r"\mathcal{X}" if rot.endswith("X") else r"\mathcal{Y}"
+        assert rf"\mathcal{{R}}_x({'-' if rot.startswith('-') else ''}{sym})" in k["label"]
+        assert k["label"] in texts
+    assert f"{data['X']:.3f}" == "0.147" and f"{data['Y']:.3f}" == "0.330"
+
+
+@pytest.mark.parametrize("name, shapes, moves", [
+    ("5stage", ["UU", "DU", "UU"], ["LU", "HU"]),
+    ("9stage", ["UU", "DU", "UD", "DU", "UU"], ["LU", "HL", "LH", "HU"]),
+])
+def test_strips(figs, name, shapes, moves):
+    fig = figs[name]
+    data = fig.divecore_data
+    assert data["shapes"] == shapes and data["moves"] == moves
+    assert [g["name"] for g in data["poses"]] == shapes
+    for g, s in zip(data["poses"], shapes):
+        np.testing.assert_allclose(g["shape"], SHAPES[s])
+    texts = [t.get_text() for ax in fig.axes for t in ax.texts]
+    titles = [ax.get_title() for ax in fig.axes if ax.axison]
+    assert [t.split("\n")[0] for t in titles] == shapes
+    assert [t for t in texts if t in moves] == moves
+
+
+def test_strip_rejects_an_impossible_move():
+    with pytest.raises(ValueError, match="starts from"):
+        body_figures.strip(("LU", "LU"))
+
+
+def test_render(tmp_path):
+    path = tmp_path / "5stage.svg"
+    body_figures.render("5stage", path)
+    assert path.stat().st_size > 1000
+    with pytest.raises(ValueError):
+        body_figures.render("nope", tmp_path / "x.png")
+    with pytest.raises(ValueError):
+        body_figures.render("5stage", tmp_path / "x.jpg")
