@@ -10,7 +10,7 @@ import pathlib
 from divecore import figures
 
 HERE = pathlib.Path(__file__).resolve().parent / "figures"
-SHOWN = ["Lsphereall", "E5slow", "E7slow", "E5tk", "Lqfullcurve", "areas"]
+SHOWN = ["Lsphereall", "E5slow", "E7slow", "E5tk", "Lqfullcurve", "areas", "model", "9stage"]
 
 
 def main() -> None:
