@@ -221,6 +221,15 @@ StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector
     return s;
   }
 
+  if (stage.kind() == StageKind::rest && s.duration < 1e-15) {
+    // A rest of less than a femtosecond: nothing moves (the integrator cannot step below rounding).
+    s.end = L0;
+    s.end_orientation = q0;
+    s.energy = energy(body.inertia(stage.start_shape()), L0);
+    s.dynamic_phase = 2 * s.energy * s.duration / l;
+    detail::finish_summary(s, body, stage, l);
+    return s;
+  }
   const StageDynamics rhs(body, stage.schedule(), l);
   const ode::Options<MotionState> integration = detail::integration_options(options, l);
   const ode::Result<MotionState> result =
