@@ -1,4 +1,5 @@
-"""Draw the README's figures from divecore's own computation: python docs/make_figures.py
+"""Draw the README's figures and a frame of the animation from divecore's own computation:
+python docs/make_figures.py
 
 Writes docs/figures/*.png (needs the plot extra: pip install '.[plot]').
 """
@@ -19,6 +20,18 @@ def main() -> None:
         path = HERE / f"{name}.png"
         figures.render(name, path, dpi=72)
         print(f"wrote {path.relative_to(HERE.parent.parent)}")
+    # A frame of the 513XD's animation, in the middle of stage 5 (the fast twist).
+    import divecore
+    from divecore import animation
+
+    dive = divecore.dive_from_code("513XD")
+    middle = sum(s.duration for s in dive.stages[:4]) + dive.stages[4].duration / 2
+    for frame in animation.frames(dive, fps=25, size=(360, 360)):
+        if frame.time >= middle:
+            path = HERE / "animation_frame.png"
+            frame.image.save(path)
+            print(f"wrote {path.relative_to(HERE.parent.parent)}")
+            break
 
 
 if __name__ == "__main__":

@@ -136,6 +136,24 @@ def _plot(args: argparse.Namespace) -> str:
     return f"wrote {out}"
 
 
+def _animate(args: argparse.Namespace) -> str:
+    from . import animation
+    from .dives import build_dive
+    from .fina import dive_from_code
+
+    options = dict(mechanism=args.mechanism)
+    if args.code is not None:
+        if args.somersaults is not None or args.twists is not None:
+            raise ValueError("give either a dive code or --somersaults/--twists, not both")
+        dive = dive_from_code(args.code, args.l, args.shape_time, **options)
+    else:
+        dive = build_dive(1.5 if args.somersaults is None else args.somersaults, 5 if args.twists is None else args.twists,
+                          args.l, args.shape_time, **options)
+    out = args.out or f"{dive.name or 'dive'}.gif"
+    animation.animate(dive, out, fps=args.fps, speed=args.speed, size=(args.size, args.size))
+    return f"wrote {out} ({dive.total_time / args.speed:.2f} s at {args.fps:g} frames per second)"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="divecore",
@@ -220,6 +238,27 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("--shape-time", type=_positive(float), help="duration of each arm move in s (default 0.25)")
     plot.add_argument("--dpi", type=_positive(int), default=150, help="resolution of a .png (default 150)")
     plot.set_defaults(run=_plot)
+
+    animate = commands.add_parser(
+        "animate",
+        help="animate a dive: the diver's segments moving in space, with a clock and the running counts",
+        description="Animate a dive built like 'divecore dive' (a FINA code or --somersaults/--twists): GIF "
+        "(Pillow), MP4 (imageio-ffmpeg, the video extra) or a self-contained HTML player, by the suffix of --out.",
+    )
+    animate.add_argument("code", nargs="?", help="FINA code, e.g. 513XD")
+    animate.add_argument("--out", help="output file .gif, .mp4 or .html (default CODE.gif)")
+    animate.add_argument("--somersaults", type=_positive(float), help="somersaults m (default 1.5)")
+    animate.add_argument("--twists", type=_positive(int), help="whole twists n (default 5)")
+    animate.add_argument("--l", type=_positive(float), default=100.0, help="angular momentum l in kg m^2/s (default 100)")
+    animate.add_argument("--shape-time", type=_positive(float), default=0.25,
+                         help="duration tau_shape of each arm move in s (default 0.25)")
+    animate.add_argument("--mechanism", choices=["auto", "nine-stage", "five-stage"], default="auto",
+                         help="9-stage, 5-stage or auto (as for dive)")
+    animate.add_argument("--speed", type=_positive(float), default=1.0,
+                         help="playback speed: 1 is real time, 0.25 four times slower (default 1)")
+    animate.add_argument("--fps", type=_positive(float), default=25.0, help="frames per second (default 25)")
+    animate.add_argument("--size", type=_positive(int), default=480, help="picture size in pixels (default 480)")
+    animate.set_defaults(run=_animate)
     return parser
 
 

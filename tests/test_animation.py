@@ -1,0 +1,144 @@
+"""The animation (issue #6): frame count and timing, non-blank changing frames, the running counts,
+the self-contained HTML player (opened in headless Chromium where one is installed), bad arguments."""
+
+import math
+import os
+import re
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+PIL = pytest.importorskip("PIL")
+from PIL import Image  # noqa: E402
+
+import divecore  # noqa: E402
+from divecore import Stage  # noqa: E402
+from divecore.animation import animate, frame_times, frames  # noqa: E402
+
+SIZE = (96, 96)
+
+
+@pytest.fixture(scope="module")
+def dive():
+    return divecore.build_dive(1.5, 1)
+
+
+@pytest.fixture(scope="module")
+def short_stages():
+    return [Stage.rest("UU", 0.2), Stage.move("LU", 0.25), Stage.rest("DU", 0.15)]
+
+
+def test_frame_times():
+    t = frame_times(1.0, fps=10, speed=0.5)
+    assert len(t) == 20 and t[0] == 0.0 and t[-1] == 1.0
+    assert np.allclose(np.diff(t[:-1]), 0.05)
+    t = frame_times(0.93, fps=25, speed=1.0)
+    assert len(t) == math.ceil(0.93 * 25) and t[-1] == 0.93 and np.all(np.diff(t) > 0)
+
+
+@pytest.mark.parametrize("fps, speed", [(20, 1.0), (10, 0.5)])
+def test_gif_frames_and_duration(tmp_path, short_stages, fps, speed):
+    total = sum(s.duration for s in short_stages)
+    out = animate(short_stages, tmp_path / "a.gif", fps=fps, speed=speed, size=SIZE)
+    with Image.open(out) as img:
+        n = img.n_frames
+        durations = []
+        for k in range(n):
+            img.seek(k)
+            durations.append(img.info["duration"])
+        assert img.info.get("loop") == 0
+    assert n == math.ceil(total * fps / speed)
+    assert all(d == 1000 / fps for d in durations)
+    assert abs(sum(durations) / 1000 - total / speed) <= 1 / fps + 1e-9
+
+
+def test_frames_not_blank_and_differ(short_stages):
+    fr = list(frames(short_stages, fps=10, speed=1.0, size=SIZE))
+    arrays = [np.asarray(f.image.convert("RGB"), dtype=int) for f in fr]
+    for a in arrays:
+        assert a.shape == (SIZE[1], SIZE[0], 3)
+        assert a.std() > 5  # not uniform: the diver and the text are drawn
+    for a, b in zip(arrays, arrays[1:]):
+        assert np.abs(a - b).sum() > 0
+    # the diver itself moves, not only the clock: compare the lower half (no text there)
+    lower = [a[SIZE[1] // 2:] for a in arrays]
+    assert np.abs(lower[0] - lower[-1]).sum() > 0
+    assert [f.code for f in fr][0] == "UU" and fr[-1].code == "DU"
+
+
+def test_running_counts_end_at_the_dive(dive):
+    fr = list(frames(dive, fps=5, speed=1.0, size=SIZE))
+    assert fr[0].somersaults == 0 and fr[0].twists == 0
+    assert fr[-1].time == pytest.approx(dive.total_time)
+    assert fr[-1].somersaults == pytest.approx(dive.summary.somersaults, abs=0.01)
+    assert fr[-1].twists == pytest.approx(dive.summary.twists, abs=0.01)
+    assert fr[-1].somersaults == pytest.approx(1.5, abs=0.01) and fr[-1].twists == pytest.approx(1, abs=0.01)
+    # the counts grow through the dive, stage by stage as in the summaries
+    s = np.array([f.somersaults for f in fr])
+    assert np.all(np.diff(s) > 0)
+    codes = [st.code for st in dive.stages]
+    assert all(f.code == codes[f.stage] for f in fr)
+
+
+def test_trajectory_input(dive):
+    tr = divecore.trajectory(dive.stages, np.linspace(0, dive.total_time, 400), l=dive.l)
+    fr = list(frames(tr, fps=5, speed=1.0, size=SIZE))
+    assert len(fr) == math.ceil(dive.total_time * 5)
+    assert fr[-1].somersaults == pytest.approx(dive.summary.somersaults, abs=0.01)
+    assert fr[-1].twists == pytest.approx(dive.summary.twists, abs=0.01)
+
+
+def _html(tmp_path, stages):
+    path = animate(stages, tmp_path / "a.html", fps=10, size=SIZE)
+    with open(path, encoding="utf-8") as fh:
+        return path, fh.read()
+
+
+def test_html_self_contained(tmp_path, short_stages):
+    path, text = _html(tmp_path, short_stages)
+    n = math.ceil(sum(s.duration for s in short_stages) * 10)
+    assert "http" not in text and "//cdn" not in text and "src=\"/" not in text
+    assert len(re.findall(r"data:image/png;base64,", text)) == n + 1  # n frames and the first shown
+    assert f'data-frames="{n}"' in text and "<script" in text and "play" in text
+
+
+_CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+if _CHROMIUM:
+
+    def test_html_runs_in_headless_chromium(tmp_path, short_stages):
+        path, _ = _html(tmp_path, short_stages)
+        n = math.ceil(sum(s.duration for s in short_stages) * 10)
+        run = subprocess.run(
+            [_CHROMIUM, "--headless", "--disable-gpu", "--no-sandbox", "--enable-logging=stderr", "--v=0",
+             "--virtual-time-budget=500", "--dump-dom", "file://" + os.path.abspath(path)],
+            capture_output=True, text=True, timeout=60)
+        assert "Uncaught" not in run.stderr, run.stderr
+        assert re.search(rf"frame \d+ / {n}", run.stdout), run.stdout[-2000:]
+
+
+def test_bad_arguments(tmp_path, short_stages):
+    with pytest.raises(ValueError, match="fps"):
+        animate(short_stages, tmp_path / "a.gif", fps=0)
+    with pytest.raises(ValueError, match="speed"):
+        animate(short_stages, tmp_path / "a.gif", speed=-1)
+    with pytest.raises(ValueError, match="speed"):
+        frames(short_stages, 25, float("nan"))
+    with pytest.raises(ValueError, match="suffix"):
+        animate(short_stages, tmp_path / "a.avi")
+    with pytest.raises(ValueError, match="size"):
+        animate(short_stages, tmp_path / "a.gif", size=(0, 10))
+    assert not list(tmp_path.iterdir())
+
+
+def test_mp4_needs_imageio_ffmpeg(tmp_path, short_stages):
+    try:
+        import imageio_ffmpeg  # noqa: F401
+    except ImportError:
+        with pytest.raises(ImportError, match=r"pip install 'divecore\[video\]'"):
+            animate(short_stages, tmp_path / "a.mp4", size=SIZE)
+    else:
+        out = animate(short_stages, tmp_path / "a.mp4", fps=10, size=SIZE)
+        assert os.path.getsize(out) > 0
