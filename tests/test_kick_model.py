@@ -361,7 +361,7 @@ def test_table_exports(nine):
         (lambda: km.five_stage(1.5, 5, l=0.0), "l = "),
         (lambda: km.som2twi(l=float("inf")), "l = "),
         (lambda: km.som2twi(l="100"), "l = "),
-        (lambda: km.five_stage(1.5, 5, body="frohlich"), "body"),
+        (lambda: km.five_stage(1.5, 5, body="no-such-body"), "body"),
         (lambda: km.max_twists(1.5, "seven-stage"), "mechanism"),
         (lambda: km.kick_timing_curve(0.1, "LU"), "kick"),
         (lambda: km.kick_timing_curve([0.1, -0.1]), "tau3"),

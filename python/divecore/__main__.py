@@ -23,10 +23,16 @@ def _positive(kind):
     return parse
 
 
+def _body(args: argparse.Namespace):
+    from .bodies import resolve_body
+
+    return resolve_body(args.body)
+
+
 def _model(args: argparse.Namespace) -> str:
     from .model import model_summary
 
-    summary = model_summary()
+    summary = model_summary(_body(args))
     return summary.to_json() if args.format == "json" else summary.to_text()
 
 
@@ -34,7 +40,7 @@ def _dive(args: argparse.Namespace) -> str:
     from .dives import build_dive
     from .fina import dive_from_code
 
-    options = dict(profile=args.profile, mechanism=args.mechanism, rtol=args.rtol, atol=args.rtol)
+    options = dict(profile=args.profile, mechanism=args.mechanism, rtol=args.rtol, atol=args.rtol, body=_body(args))
     if args.code is not None:
         if args.somersaults is not None or args.twists is not None:
             raise ValueError("give either a dive code or --somersaults/--twists, not both")
@@ -51,14 +57,15 @@ def _table(args: argparse.Namespace) -> str:
 
     m = 1.5 if args.somersaults is None else args.somersaults
     n = 5 if args.twists is None else args.twists
+    body = _body(args)
     if args.name == "five-stage":
-        table = kick_model.five_stage(m, n, l=args.l)
+        table = kick_model.five_stage(m, n, l=args.l, body=body)
     elif args.name == "nine-stage":
-        table = kick_model.nine_stage(m, n, l=args.l)
+        table = kick_model.nine_stage(m, n, l=args.l, body=body)
     else:
         if args.somersaults is not None or args.twists is not None:
             raise ValueError("the som2twi table takes no --somersaults or --twists (it has no choice of them)")
-        table = kick_model.som2twi(l=args.l)
+        table = kick_model.som2twi(l=args.l, body=body)
     return table.format(args.format)
 
 
@@ -95,7 +102,7 @@ def _scan(args: argparse.Namespace) -> str:
         print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} timings, {rate:,.0f}/s",
               end="", file=sys.stderr, flush=True)
 
-    result = scan_e5(taus, realistic=args.realistic, kick=args.kick, l=args.l, shape_time=args.shape_time,
+    result = scan_e5(taus, realistic=args.realistic, kick=args.kick, l=args.l, shape_time=args.shape_time, body=_body(args),
                      threads=args.threads, rtol=args.rtol, atol=args.rtol, chunk=max(1, args.n // 100),
                      progress=progress)
     if show:
@@ -141,7 +148,8 @@ def _animate(args: argparse.Namespace) -> str:
     from .dives import build_dive
     from .fina import dive_from_code
 
-    options = dict(mechanism=args.mechanism)
+    body = _body(args)
+    options = dict(mechanism=args.mechanism, body=body)
     if args.code is not None:
         if args.somersaults is not None or args.twists is not None:
             raise ValueError("give either a dive code or --somersaults/--twists, not both")
@@ -150,7 +158,7 @@ def _animate(args: argparse.Namespace) -> str:
         dive = build_dive(1.5 if args.somersaults is None else args.somersaults, 5 if args.twists is None else args.twists,
                           args.l, args.shape_time, **options)
     out = args.out or f"{dive.name or 'dive'}.gif"
-    animation.animate(dive, out, fps=args.fps, speed=args.speed, size=(args.size, args.size))
+    animation.animate(dive, out, fps=args.fps, speed=args.speed, size=(args.size, args.size), body=body)
     return f"wrote {out} ({dive.total_time / args.speed:.2f} s at {args.fps:g} frames per second)"
 
 
@@ -164,6 +172,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     model = commands.add_parser("model", help="the body model's I_s, J_t, p, X, Y and a_0..a_7 (kg m^2, rad)")
     model.add_argument("--format", choices=["text", "json"], default="text", help="output format (default: text)")
+    model.add_argument("--body", default="frohlich",
+                      help="body model: frohlich (the paper's, default), frohlich-parts, or a .json/.toml file")
     model.set_defaults(run=_model)
 
     dive = commands.add_parser(
@@ -185,6 +195,8 @@ def build_parser() -> argparse.ArgumentParser:
                       help="9-stage (fig:9stage), 5-stage (fig:5stage) or auto (9-stage where it exists)")
     dive.add_argument("--rtol", type=_positive(float), default=1e-10, help="integration tolerance (default 1e-10)")
     dive.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
+    dive.add_argument("--body", default="frohlich",
+                      help="body model: frohlich (the paper's, default), frohlich-parts, or a .json/.toml file")
     dive.set_defaults(run=_dive)
 
     table = commands.add_parser(
@@ -198,6 +210,8 @@ def build_parser() -> argparse.ArgumentParser:
     table.add_argument("--twists", type=_positive(int), help="twists n (default 5)")
     table.add_argument("--l", type=_positive(float), default=100.0, help="angular momentum l in kg m^2/s (default 100)")
     table.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
+    table.add_argument("--body", default="frohlich",
+                      help="body model: frohlich (the paper's, default), frohlich-parts, or a .json/.toml file")
     table.set_defaults(run=_table)
 
     scan = commands.add_parser(
@@ -221,6 +235,8 @@ def build_parser() -> argparse.ArgumentParser:
     scan.add_argument("--rtol", type=_positive(float), default=1e-10, help="integration tolerance (default 1e-10)")
     scan.add_argument("--out", help="write the CSV to this file instead of stdout")
     scan.add_argument("--quiet", action="store_true", help="no progress bar")
+    scan.add_argument("--body", default="frohlich",
+                      help="body model: frohlich (the paper's, default), frohlich-parts, or a .json/.toml file")
     scan.set_defaults(run=_scan)
 
     plot = commands.add_parser(
@@ -258,6 +274,8 @@ def build_parser() -> argparse.ArgumentParser:
                          help="playback speed: 1 is real time, 0.25 four times slower (default 1)")
     animate.add_argument("--fps", type=_positive(float), default=25.0, help="frames per second (default 25)")
     animate.add_argument("--size", type=_positive(int), default=480, help="picture size in pixels (default 480)")
+    animate.add_argument("--body", default="frohlich",
+                      help="body model: frohlich (the paper's, default), frohlich-parts, or a .json/.toml file")
     animate.set_defaults(run=_animate)
     return parser
 

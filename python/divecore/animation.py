@@ -43,6 +43,7 @@ import numpy as np
 
 from . import _core
 from ._core import Body
+from .bodies import resolve_body
 from .body_figures import pose
 
 __all__ = ["FORMATS", "Frame", "animate", "frame_times", "frames"]
@@ -228,7 +229,7 @@ def _sphere_mesh():
 class _Renderer:
     def __init__(self, body: Body | None, size: tuple[int, int], motion: _Motion):
         self.Image, self.ImageDraw, ImageFont = _pil()
-        self.body = Body.frohlich() if body is None else body
+        self.body = resolve_body(body)
         self.size = size
         self.right, self.up, self.view = _camera()
         self.quads, self.centres = _sphere_mesh()

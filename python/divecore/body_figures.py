@@ -47,6 +47,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ._core import Body
+from .bodies import resolve_body
 
 __all__ = [
     "BODY_FIGURES",
@@ -100,7 +101,7 @@ def _add_3d(fig, *args):
 
 
 def _body(body) -> Body:
-    return Body.frohlich() if body is None else body
+    return resolve_body(body)
 
 
 def _shape(shape) -> tuple[str, tuple[float, float]]:

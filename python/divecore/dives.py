@@ -9,6 +9,7 @@ from typing import Any
 
 from . import _core
 from ._core import Body, DiveImpossible
+from .bodies import resolve_body
 from .tables import Column, Table
 
 __all__ = ["DiveImpossible", "DiveResult", "build_dive", "kick_timing_energies"]
@@ -214,7 +215,7 @@ def build_dive(
     if not float(twists).is_integer():
         raise ValueError(f"twists = {twists} must be a whole number (the dive returns to pure somersault)")
     twists = int(twists)
-    body = Body.frohlich() if body is None else body
+    body = resolve_body(body)
     arguments = (body, float(somersaults), int(twists), float(l), float(shape_time), profile, rtol, atol, scan_points)
     if mechanism == "five-stage":
         return DiveResult(_core._build_five_stage(*arguments), name)
@@ -234,7 +235,7 @@ def kick_timing_energies(L0, rest: str, taus, move: str, shape_time: float = 0.2
     like `taus`."""
     import numpy as np
 
-    body = Body.frohlich() if body is None else body
+    body = resolve_body(body)
     taus = np.asarray(taus, dtype=float)
     flat = _core._kick_timing_energies(body, np.asarray(L0, dtype=float), _core.Stage.rest(rest, 0.0),
                                        taus.ravel().tolist(), _core.Stage.move(move, shape_time, profile), rtol, atol)

@@ -9,12 +9,13 @@ import numpy as np
 
 from . import _core
 from ._core import Body, SequenceSummary, Stage
+from .bodies import resolve_body
 
 __all__ = ["Trajectory", "run", "trajectory"]
 
 
 def _start(body: Body | None, L0, l: float, orientation):
-    body = Body.frohlich() if body is None else body
+    body = resolve_body(body)
     if L0 is None:
         if not np.isfinite(l) or l <= 0:
             raise ValueError(f"l = {l} is outside (0, inf)")

@@ -23,6 +23,7 @@ import numpy as np
 
 from . import _core
 from ._core import Body, RigidOrbit
+from .bodies import resolve_body
 from .body_figures import BODY_FIGURES
 
 __all__ = [
@@ -96,7 +97,7 @@ def _dive(dive=None, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=N
 
 
 def _body(body) -> Body:
-    return Body.frohlich() if body is None else body
+    return resolve_body(body)
 
 
 def _describe(dive) -> str:

@@ -93,11 +93,10 @@ def _check_n(n) -> int:
 
 
 def _check_body(body) -> Body:
-    if body is None:
-        return Body.frohlich()
-    if not isinstance(body, Body):
-        raise ValueError(f"body = {body!r} must be a divecore.Body or None (the Frohlich model)")
-    return body
+    """None or 'frohlich' (the default model), a file, a dict or a Body (divecore.bodies.resolve_body)."""
+    from .bodies import resolve_body
+
+    return resolve_body(body)
 
 
 def _check_mechanism(mechanism) -> str:

@@ -9,6 +9,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ._core import Body
+from .bodies import resolve_body
 
 __all__ = ["ModelSummary", "model_summary"]
 
@@ -51,7 +52,7 @@ class ModelSummary:
 
 def model_summary(body: Body | None = None) -> ModelSummary:
     """The model's I_s, J_t, p(DU), X = -Theta(LU), Y = Theta(HL) and a_0..a_7 (default: Frohlich's athlete)."""
-    body = Body.frohlich() if body is None else body
+    body = resolve_body(body)
     layout = np.diag(body.inertia(math.pi, math.pi))
     p, twist = body.principal(0.0, math.pi)
     return ModelSummary(

@@ -15,6 +15,7 @@ import numpy as np
 
 from . import _core
 from ._core import Body, Stage
+from .bodies import resolve_body
 
 __all__ = ["ScanResult", "scan", "scan_e5"]
 
@@ -96,7 +97,7 @@ def scan(
     stages = list(stages)
     if not stages:
         raise ValueError("stages is empty")
-    body = Body.frohlich() if body is None else body
+    body = resolve_body(body)
     if threads is None:
         threads = 0
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 0:
@@ -181,7 +182,7 @@ def scan_e5(
     """E_5 as a function of the time tau_3 spent in stage 3 (s): fig:E5slow (realistic: the LU move
     from (0, l, 0), the DU rest for tau_3, then the `kick` move over shape_time) or fig:E5tk
     (realistic=False: the LU and `kick` kicks). Returns a ScanResult with `.energy` shaped like tau3."""
-    body = Body.frohlich() if body is None else body
+    body = resolve_body(body)
     tau3 = np.asarray(tau3, dtype=float)
     if realistic:
         start = _core._run_sequence(body, [Stage.move("LU", shape_time)], np.array([0.0, l, 0.0]),
