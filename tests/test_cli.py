@@ -513,9 +513,9 @@ def test_python_m_divecore_version():
 
 
 def test_console_script():
+    # pip installs the console script next to the interpreter of the environment (a venv in CI).
     script = Path(sys.executable).with_name("divecore")
-    if not script.exists():
-        pytest.skip("no divecore console script next to this Python")
+    assert script.exists(), f"no divecore console script next to {sys.executable}"
     done = run("dive", "--twists", "1", "--format", "json", executable=str(script))
     assert done.returncode == 0, done.stderr
     assert strict_json(done.stdout)["mechanism"] == "five-stage"

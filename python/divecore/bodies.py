@@ -40,6 +40,7 @@ Body into a Body. The file format is described in ``BODY_SCHEMA`` and in ``body_
 
 from __future__ import annotations
 
+import abc
 import json
 import math
 import os
@@ -98,7 +99,7 @@ def _positive(name: str, value: float, allow_zero: bool = False) -> float:
     return v
 
 
-class Solid:
+class Solid(abc.ABC):
     """A uniform solid with a placement. Subclasses give the volume, the centre of mass and the
     inertia per unit density in the solid's own frame (origin at the geometric centre)."""
 
@@ -130,20 +131,24 @@ class Solid:
 
     # --- to be given by subclasses (own frame, unit density) ---
     @property
-    def volume(self) -> float:  # pragma: no cover - abstract
-        raise NotImplementedError
+    @abc.abstractmethod
+    def volume(self) -> float:
+        """Volume, m^3."""
 
     def _local_centre(self) -> np.ndarray:
         return np.zeros(3)
 
-    def _local_inertia_unit(self) -> np.ndarray:  # about the centre of mass, unit density
-        raise NotImplementedError
+    @abc.abstractmethod
+    def _local_inertia_unit(self) -> np.ndarray:
+        """Inertia about the centre of mass at unit density, in the solid's own axes."""
 
-    def _local_contains(self, q: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
-        raise NotImplementedError
+    @abc.abstractmethod
+    def _local_contains(self, q: np.ndarray) -> np.ndarray:
+        """Which of the points q (own axes, about the geometric centre) lie inside."""
 
-    def _local_extent(self) -> np.ndarray:  # half-sizes of a bounding box about the geometric centre
-        raise NotImplementedError
+    @abc.abstractmethod
+    def _local_extent(self) -> np.ndarray:
+        """Half-sizes of a bounding box about the geometric centre."""
 
     # --- public ---
     @property

@@ -47,6 +47,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ._core import Body
+from ._plotting import _add_3d, _figure
 from .bodies import resolve_body
 
 __all__ = [
@@ -70,30 +71,6 @@ _FORMATS = ("png", "pdf", "svg")
 _ARM_MOVES = {"U": ("U", "U"), "D": ("D", "D"), "H": ("D", "U"), "L": ("U", "D")}
 _SEGMENT_COLORS = ("0.80", "C0", "C1")
 _BACK = "0.1"
-
-
-# --------------------------------------------------------------------------------------------------
-# matplotlib, lazily
-
-
-def _figure(**kwargs):
-    """A new Figure on the Agg canvas (no pyplot)."""
-    try:
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
-    except ImportError as error:  # pragma: no cover - exercised only without matplotlib
-        raise ImportError("plots need matplotlib: pip install 'divecore[plot]'") from error
-    fig = Figure(**kwargs)
-    FigureCanvasAgg(fig)
-    return fig
-
-
-def _add_3d(fig, *args):
-    try:
-        import mpl_toolkits.mplot3d  # noqa: F401  (registers the 3-D projection)
-    except ImportError as error:  # pragma: no cover
-        raise ImportError("plots need matplotlib: pip install 'divecore[plot]'") from error
-    return fig.add_subplot(*args, projection="3d")
 
 
 # --------------------------------------------------------------------------------------------------

@@ -23,6 +23,7 @@ import numpy as np
 
 from . import _core
 from ._core import Body, RigidOrbit
+from ._plotting import _add_3d, _figure
 from .bodies import resolve_body
 from .body_figures import BODY_FIGURES
 
@@ -49,30 +50,6 @@ _FORMATS = ("png", "pdf", "svg")
 _MOMENTUM = r"kg m$^2$/s"
 _ENERGY = "J"
 _COLORS = ("C0", "C1", "C2", "C3")
-
-
-# --------------------------------------------------------------------------------------------------
-# matplotlib, lazily
-
-
-def _figure(**kwargs):
-    """A new Figure on the Agg canvas (no pyplot)."""
-    try:
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
-    except ImportError as error:  # pragma: no cover - exercised only without matplotlib
-        raise ImportError("plots need matplotlib: pip install 'divecore[plot]'") from error
-    fig = Figure(**kwargs)
-    FigureCanvasAgg(fig)
-    return fig
-
-
-def _add_3d(fig, *args):
-    try:
-        import mpl_toolkits.mplot3d  # noqa: F401  (registers the 3-D projection)
-    except ImportError as error:  # pragma: no cover
-        raise ImportError("plots need matplotlib: pip install 'divecore[plot]'") from error
-    return fig.add_subplot(*args, projection="3d")
 
 
 # --------------------------------------------------------------------------------------------------
