@@ -116,3 +116,16 @@ def test_bad_input():
         divecore.scan(stages, ("mass", [1.0]))
     with pytest.raises(ValueError, match="rtol"):
         divecore.scan(stages, ("duration", 0, [0.1]), rtol=0)
+
+
+def test_concurrent_scans_from_python_threads():
+    # The scan releases the GIL: scans from several Python threads run at once and agree with one
+    # at a time.
+    from concurrent.futures import ThreadPoolExecutor
+
+    taus = [np.linspace(0, 0.1, 50), np.linspace(0.01, 0.09, 37), np.linspace(0, 0.05, 23)]
+    alone = [divecore.scan_e5(t, threads=1).energy for t in taus]
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        together = list(pool.map(lambda t: divecore.scan_e5(t, threads=1).energy, taus))
+    for a, b in zip(alone, together):
+        assert np.array_equal(a, b)
