@@ -173,7 +173,8 @@ def build_parser() -> argparse.ArgumentParser:
     model = commands.add_parser("model", help="the body model's I_s, J_t, p, X, Y and a_0..a_7 (kg m^2, rad)")
     model.add_argument("--format", choices=["text", "json"], default="text", help="output format (default: text)")
     model.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, or a .json/.toml file")
+                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
+                      "or a .json/.toml file")
     model.set_defaults(run=_model)
 
     dive = commands.add_parser(
@@ -196,7 +197,8 @@ def build_parser() -> argparse.ArgumentParser:
     dive.add_argument("--rtol", type=_positive(float), default=1e-10, help="integration tolerance (default 1e-10)")
     dive.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
     dive.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, or a .json/.toml file")
+                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
+                      "or a .json/.toml file")
     dive.set_defaults(run=_dive)
 
     table = commands.add_parser(
@@ -211,7 +213,8 @@ def build_parser() -> argparse.ArgumentParser:
     table.add_argument("--l", type=_positive(float), default=100.0, help="angular momentum l in kg m^2/s (default 100)")
     table.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
     table.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, or a .json/.toml file")
+                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
+                      "or a .json/.toml file")
     table.set_defaults(run=_table)
 
     scan = commands.add_parser(
@@ -236,7 +239,8 @@ def build_parser() -> argparse.ArgumentParser:
     scan.add_argument("--out", help="write the CSV to this file instead of stdout")
     scan.add_argument("--quiet", action="store_true", help="no progress bar")
     scan.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, or a .json/.toml file")
+                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
+                      "or a .json/.toml file")
     scan.set_defaults(run=_scan)
 
     plot = commands.add_parser(
@@ -275,7 +279,8 @@ def build_parser() -> argparse.ArgumentParser:
     animate.add_argument("--fps", type=_positive(float), default=25.0, help="frames per second (default 25)")
     animate.add_argument("--size", type=_positive(int), default=480, help="picture size in pixels (default 480)")
     animate.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, or a .json/.toml file")
+                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
+                      "or a .json/.toml file")
     animate.set_defaults(run=_animate)
     return parser
 

@@ -915,8 +915,9 @@ NAMED_BODIES = {"frohlich": Body.frohlich, "frohlich-parts": frohlich_from_parts
 
 def resolve_body(spec: Any = None) -> Body:
     """The Body meant by ``spec``: None or "frohlich" (the paper's Appendix A model, the default),
-    "frohlich-parts" (``frohlich_from_parts()``), a Body (returned as is), a dict in the body-file
-    format, or a path (str or os.PathLike) to a .json / .toml body file."""
+    "frohlich-parts" (``frohlich_from_parts()``), "yeadon:PATH" (an athlete's measurements, yeadon's
+    format, through divecore.yeadon_body), a Body (returned as is), a dict in the body-file format,
+    or a path (str or os.PathLike) to a .json / .toml body file."""
     if spec is None:
         return Body.frohlich()
     if isinstance(spec, Body):
@@ -927,9 +928,14 @@ def resolve_body(spec: Any = None) -> Body:
         s = os.fspath(spec)
         if isinstance(spec, str) and s.strip().lower() in NAMED_BODIES:
             return NAMED_BODIES[s.strip().lower()]()
+        if isinstance(spec, str) and s.strip().lower().startswith("yeadon:"):
+            from .yeadon_body import resolve
+
+            return resolve(s.strip())
         if os.path.isfile(s):
             return load_body(s)
         raise ValueError(
-            f"body: {s!r} is neither a body name ({', '.join(sorted(NAMED_BODIES))}) nor an existing .json/.toml file"
+            f"body: {s!r} is neither a body name ({', '.join(sorted(NAMED_BODIES))}), yeadon:PATH, nor an existing "
+            f".json/.toml file"
         )
     raise TypeError(f"body: expected None, a name, a path, a dict or a divecore.Body, got {type(spec).__name__}")

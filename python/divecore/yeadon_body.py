@@ -1,0 +1,227 @@
+"""The paper's three-segment body built from an athlete's measurements with yeadon (issue #8).
+
+``body_from_yeadon(source)`` takes a ``yeadon.Human`` or the path of a yeadon measurement file
+(e.g. yeadon's sample ``male1.txt``) and returns a ``divecore.Body`` with the segments of sec:model:
+
+* ``trunk``: yeadon's P (pelvis), T (thorax), C (chest-head), J1, J2 (left thigh, shank-foot),
+  K1, K2 (right thigh, shank-foot) combined;
+* ``left_arm``: A1 (upper arm) + A2 (forearm-hand);  ``right_arm``: B1 + B2;
+
+coordinates ``alpha_l``, ``alpha_r``, R_l = R_x(alpha_l), R_r = R_x(-alpha_r) (abduction about the
+body x axis), shape (0, 0) = DD (arms down by the sides), (pi, pi) = UU (arms straight up).
+
+Frames
+------
+Ours (sec:model, app:modelparameters, ``bodies.frohlich_parts``): x forward, y to the athlete's
+left (the left shoulder at +y), z up along the body. Yeadon's human frame (default pose): x to the
+athlete's left (A1, the left upper arm, is at +x), z up, and therefore -- it is right-handed -- y
+*backward*. So  ours = YEADON_TO_BODY @ yeadon  with ours_x = -yeadon_y, ours_y = yeadon_x,
+ours_z = yeadon_z (a proper rotation). Yeadon's left-arm ``CA1adduction`` = -alpha_l and
+right-arm ``CB1abduction`` = +alpha_r give our shape (alpha_l, alpha_r).
+
+Construction
+------------
+Built from yeadon's *default* pose (all 21 CFG angles zero: arms down, our DD), which a Human in
+another pose is copied and reset to. Each segment's centre of mass and inertia are taken in the
+pelvis frame from yeadon's segment-relative data (``rel_center_of_mass``, ``rel_inertia``,
+``pos``, ``rot_mat``) with the correct rotation  I = R I_rel R^T  -- yeadon's own global segment
+inertia uses R^T I R (issue #8) and is wrong in any but the default pose, where R = 1 and both
+agree. Round-off below ``ROUND_OFF`` (1e-12 of the trace in products of inertia, 1e-12 m in the
+joint vectors) is set to exactly zero. Segments are combined by the parallel-axis theorem (``bodies.combine``); each segment frame
+is ours translated to its centre of mass (full inertia tensor kept; for a left/right symmetric
+yeadon human it is diagonal). The shoulder joints are yeadon's A1 / B1 origins (``pos``):
+joint_on_parent = shoulder - trunk centre, joint_on_self = shoulder - arm centre.
+
+``resolve("yeadon:PATH")`` is the hook for ``bodies.resolve_body`` (spec string "yeadon:PATH").
+
+yeadon is an optional dependency (``pip install 'divecore[yeadon]'``), imported lazily.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+import warnings
+from typing import Any
+
+import numpy as np
+
+from ._core import Body
+from .bodies import body_from_dict, combine
+
+__all__ = [
+    "ARM_SEGMENTS",
+    "ROUND_OFF",
+    "SPEC_PREFIX",
+    "TRUNK_SEGMENTS",
+    "YEADON_TO_BODY",
+    "body_dict_from_yeadon",
+    "body_from_yeadon",
+    "load_yeadon_human",
+    "resolve",
+    "yeadon_segment_data",
+]
+
+#: ours = YEADON_TO_BODY @ yeadon (x forward, y left, z up  <-  x left, y backward, z up)
+YEADON_TO_BODY = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+
+#: yeadon segment label prefixes (before the ':') of each of our segments
+TRUNK_SEGMENTS = ("P", "T", "C", "J1", "J2", "K1", "K2")
+ARM_SEGMENTS = {"left_arm": ("A1", "A2"), "right_arm": ("B1", "B2")}
+
+#: the spec-string prefix understood by ``resolve``
+SPEC_PREFIX = "yeadon:"
+
+_MISSING = "bodies from measurements need yeadon: pip install 'divecore[yeadon]'"
+
+
+def _import_yeadon():
+    """yeadon, imported lazily; its import-time DeprecationWarning / PendingDeprecationWarning /
+    FutureWarning (old numpy / matplotlib / mayavi idioms) are silenced locally."""
+    try:
+        with warnings.catch_warnings():
+            for cat in (DeprecationWarning, PendingDeprecationWarning, FutureWarning):
+                warnings.simplefilter("ignore", cat)
+            import yeadon
+    except ImportError as e:
+        raise ImportError(_MISSING) from e
+    return yeadon
+
+
+def load_yeadon_human(path: str | os.PathLike, *, symmetric: bool = True, density_set: str = "Dempster"):
+    """A ``yeadon.Human`` (default pose) from a measurement file; ``symmetric`` and
+    ``density_set`` are yeadon's own options (its defaults)."""
+    yeadon = _import_yeadon()
+    p = os.fspath(path)
+    if not os.path.isfile(p):
+        raise ValueError(f"yeadon measurement file {p!r} does not exist")
+    with warnings.catch_warnings():
+        for cat in (DeprecationWarning, PendingDeprecationWarning, FutureWarning):
+            warnings.simplefilter("ignore", cat)
+        try:
+            return yeadon.Human(p, symmetric=symmetric, density_set=density_set)
+        except Exception as e:  # yeadon raises bare Exceptions for bad files
+            raise ValueError(f"{p}: yeadon could not build a human from it: {e}") from e
+
+
+def _default_pose(human):
+    """``human`` itself when all its CFG angles are zero, else a copy reset to the default pose."""
+    if all(float(v) == 0.0 for v in human.CFG.values()):
+        return human
+    h = copy.deepcopy(human)
+    with warnings.catch_warnings():
+        for cat in (DeprecationWarning, PendingDeprecationWarning, FutureWarning):
+            warnings.simplefilter("ignore", cat)
+        h.set_CFG_dict({k: 0.0 for k in human.CFG})
+    return h
+
+
+def _human(source, symmetric: bool, density_set: str):
+    yeadon = _import_yeadon()
+    if isinstance(source, yeadon.Human):
+        if symmetric is not True or density_set != "Dempster":
+            raise TypeError("symmetric= and density_set= apply to a measurement file, not to a yeadon.Human")
+        return _default_pose(source)
+    if isinstance(source, (str, os.PathLike)):
+        return load_yeadon_human(source, symmetric=symmetric, density_set=density_set)
+    raise TypeError(f"source: expected a yeadon.Human or a measurement-file path, got {type(source).__name__}")
+
+
+def yeadon_segment_data(human) -> dict[str, tuple[float, np.ndarray, np.ndarray]]:
+    """yeadon's segments in OUR axes: label prefix (e.g. "A1") -> (mass, centre of mass, inertia
+    about that centre), positions relative to the pelvis origin (yeadon's Ls0), for the pose the
+    human is in, with the correct  R I_rel R^T  (not yeadon's ``Segment.inertia``)."""
+    P = human.P
+    RP = np.asarray(P.rot_mat, dtype=float)
+    p0 = np.asarray(P.pos, dtype=float).reshape(3)
+    # ours <- pelvis frame <- human frame
+    T = YEADON_TO_BODY @ RP.T
+    out = {}
+    for s in human.segments:
+        key = s.label.split(":")[0].strip()
+        R = np.asarray(s.rot_mat, dtype=float)
+        c = np.asarray(s.pos, dtype=float).reshape(3) + R @ np.asarray(s.rel_center_of_mass, dtype=float).reshape(3)
+        I = R @ np.asarray(s.rel_inertia, dtype=float) @ R.T
+        out[key] = (float(s.mass), T @ (c - p0), T @ I @ T.T)
+    return out
+
+
+def _joint(human, label: str) -> np.ndarray:
+    RP = np.asarray(human.P.rot_mat, dtype=float)
+    p0 = np.asarray(human.P.pos, dtype=float).reshape(3)
+    seg = getattr(human, label)
+    return YEADON_TO_BODY @ RP.T @ (np.asarray(seg.pos, dtype=float).reshape(3) - p0)
+
+
+#: round-off floor: inertia off-diagonals below this fraction of the trace and vector components
+#: below this many metres are set to exactly 0 (yeadon's own round-off, e.g. ~1e-20 kg m^2
+#: products of inertia, would otherwise make the core's block-diagonal checks fail)
+ROUND_OFF = 1e-12
+
+
+def _clean_inertia(I: np.ndarray) -> np.ndarray:
+    I = 0.5 * (I + I.T)
+    off = ~np.eye(3, dtype=bool) & (np.abs(I) <= ROUND_OFF * np.trace(I))
+    return np.where(off, 0.0, I)
+
+
+def _clean_vec(v: np.ndarray) -> np.ndarray:
+    return np.where(np.abs(v) <= ROUND_OFF, 0.0, v)
+
+
+def body_dict_from_yeadon(
+    source: Any, *, name: str | None = None, symmetric: bool = True, density_set: str = "Dempster"
+) -> dict[str, Any]:
+    """The body-file dict (``bodies.BODY_SCHEMA``, SI units) of ``body_from_yeadon(source)``, with
+    ``name`` (default: the file's stem, or "yeadon") and a description; ``save_body``-compatible
+    via ``body_from_dict``."""
+    h = _human(source, symmetric, density_set)
+    data = yeadon_segment_data(h)
+    missing = [k for k in TRUNK_SEGMENTS + sum(ARM_SEGMENTS.values(), ()) if k not in data]
+    if missing:
+        raise ValueError(f"yeadon human lacks segment(s) {missing}")
+    _, Cb, Ib = combine([data[k] for k in TRUNK_SEGMENTS])
+    mb = sum(data[k][0] for k in TRUNK_SEGMENTS)
+    segs: list[dict[str, Any]] = [{"name": "trunk", "mass": mb, "inertia": _clean_inertia(Ib).tolist()}]
+    for (seg_name, parts), coord, direction in zip(ARM_SEGMENTS.items(), ("alpha_l", "alpha_r"), (1, -1)):
+        m, C, I = combine([data[k] for k in parts])
+        J = _joint(h, parts[0])
+        segs.append({
+            "name": seg_name, "mass": m, "inertia": _clean_inertia(I).tolist(), "parent": "trunk",
+            "joint_on_parent": _clean_vec(J - Cb).tolist(), "joint_on_self": _clean_vec(J - C).tolist(),
+            "axis": [1.0, 0.0, 0.0], "direction": direction, "coordinate": coord,
+        })
+    if name is None:
+        name = os.path.splitext(os.path.basename(os.fspath(source)))[0] if isinstance(source, (str, os.PathLike)) else "yeadon"
+    return {
+        "format": "divecore-body", "version": 1, "name": name,
+        "description": "three-segment body from yeadon's default pose (divecore.yeadon_body)",
+        "units": {"mass": "kg", "length": "m", "inertia": "kg m^2"},
+        "coordinates": ["alpha_l", "alpha_r"], "segments": segs,
+    }
+
+
+def body_from_yeadon(
+    source: Any, *, name: str | None = None, symmetric: bool = True, density_set: str = "Dempster"
+) -> Body:
+    """Our three-segment ``divecore.Body`` (trunk, left_arm, right_arm; alpha_l, alpha_r) from a
+    ``yeadon.Human`` (any pose: its default pose is used) or a yeadon measurement-file path.
+    ``name`` labels error messages (a Body carries no name; ``body_dict_from_yeadon`` keeps it).
+    ``symmetric`` / ``density_set``: yeadon's options when reading a file. Validated like a body
+    file (``bodies.body_from_dict``). Raises ImportError when yeadon is not installed."""
+    d = body_dict_from_yeadon(source, name=name, symmetric=symmetric, density_set=density_set)
+    try:
+        return body_from_dict(d)
+    except ValueError as e:
+        raise ValueError(f"yeadon body {d['name']!r}: {e}") from None
+
+
+def resolve(spec: str) -> Body:
+    """The Body of a spec string "yeadon:PATH" (PATH a yeadon measurement file), for
+    ``bodies.resolve_body``. ValueError for any other string."""
+    if not isinstance(spec, str) or not spec.strip().lower().startswith(SPEC_PREFIX):
+        raise ValueError(f"body: expected a spec 'yeadon:PATH', got {spec!r}")
+    path = spec.strip()[len(SPEC_PREFIX):].strip()
+    if not path:
+        raise ValueError("body: 'yeadon:' needs the path of a measurement file, e.g. 'yeadon:male1.txt'")
+    return body_from_yeadon(os.path.expanduser(path))
