@@ -35,3 +35,10 @@ def test_plot_errors(capsys):
     assert len(err) == 1 and "is not one of" in err[0]
     assert main(["plot"]) == 1
     assert main(["plot", "E5tk", "--out", "figure.bmp"]) == 1
+
+
+def test_plot_with_another_body(tmp_path):
+    out = tmp_path / "model.png"
+    assert main(["plot", "model", "--body", "frohlich-parts", "--out", str(out), "--dpi", "40"]) == 0
+    assert out.stat().st_size > 1000
+    assert main(["plot", "E5tk", "--body", "no-such-body", "--out", str(out)]) == 1

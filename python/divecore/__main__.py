@@ -136,6 +136,8 @@ def _plot(args: argparse.Namespace) -> str:
     import inspect
 
     accepted = inspect.signature(figures.FIGURES[args.name]).parameters
+    if args.body != "frohlich":
+        options["body"] = _body(args)
     for key in options:
         if key not in accepted:
             raise ValueError(f"figure {args.name} takes no --{key.replace('_', '-')}")
@@ -257,6 +259,9 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("--l", type=_positive(float), help="angular momentum l in kg m^2/s (default 100)")
     plot.add_argument("--shape-time", type=_positive(float), help="duration of each arm move in s (default 0.25)")
     plot.add_argument("--dpi", type=_positive(int), default=150, help="resolution of a .png (default 150)")
+    plot.add_argument("--body", default="frohlich",
+                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
+                      "or a .json/.toml file")
     plot.set_defaults(run=_plot)
 
     animate = commands.add_parser(
