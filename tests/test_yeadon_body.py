@@ -195,16 +195,18 @@ def test_body_validates_and_round_trips(body):
     assert J[0] > J[1] > J[2] > 0 and abs(p) < 0.1
 
 
-def test_513xd_for_male1_builds_or_says_why(body):
+def test_513xd_for_male1_says_why_then_builds_with_faster_moves(body):
     """At l = 100 and tau_shape = 0.25 s the yeadon sample athlete (58.2 kg, much smaller moments
     than Frohlich's) twists too fast for 1.5 somersaults: the nine-stage mechanism would need a
-    negative pure-somersault time. Either outcome is acceptable; this records which."""
-    try:
-        r = divecore.build_dive(1.5, 5, body=body)
-    except divecore.DiveImpossible as e:
-        assert "somersault" in str(e)
-    else:
-        assert r.total_time > 0
+    negative pure-somersault time. With 0.15 s moves (the same as l = 60 at 0.25 s) it builds."""
+    with pytest.raises(divecore.DiveImpossible, match="pure somersault would be negative"):
+        divecore.build_dive(1.5, 5, body=body)
+    dive = divecore.build_dive(1.5, 5, 100.0, 0.15, body=body)
+    assert dive.mechanism == "nine-stage"
+    assert dive.summary.somersaults == pytest.approx(1.5, abs=1e-9)
+    assert dive.checks["return_error"] < 1e-7 and dive.checks["twist_error"] < 1e-7
+    same = divecore.build_dive(1.5, 5, 60.0, 0.25, body=body)  # the scaling law: l * tau_shape = 15
+    assert same.total_time * 60 == pytest.approx(dive.total_time * 100, rel=1e-5)
 
 
 def test_resolve_hook(body):
