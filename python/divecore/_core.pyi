@@ -168,3 +168,46 @@ class SequenceSummary:
 def aligned_orientation(L: ArrayLike) -> NDArray[np.float64]: ...
 def somersault_angle(q: ArrayLike, L: ArrayLike) -> float: ...
 def rotation_of(q: ArrayLike) -> NDArray[np.float64]: ...
+
+class DiveImpossible(ValueError): ...
+
+class Dive:
+    stages: list[Stage]
+    summary: SequenceSummary
+    period3: float
+    period5: float
+    energy3: float
+    energy5: float
+    tau3: float
+    tau5: float
+    tau1: float
+    whole_periods5: int
+    somersault_error: float
+    return_error: float
+    twist_error: float
+    somersaults: float
+    twists: int
+    l: float
+    shape_time: float
+    profile: str
+
+class _ScanResult:
+    points: int
+    stages: int
+    completed: int
+    rhs_calls: int
+    fallbacks: int
+    def arrays(self) -> dict[str, NDArray[np.float64]]: ...
+
+def _run_sequence(body: Body, stages: list[Stage], L0: ArrayLike, q0: ArrayLike, rtol: float, atol: float,
+                  exact_rigid: bool, max_steps: int) -> SequenceSummary: ...
+def _sample_sequence(body: Body, stages: list[Stage], L0: ArrayLike, q0: ArrayLike, times: list[float], rtol: float,
+                     atol: float, max_steps: int) -> dict[str, NDArray]: ...
+def _build_nine_stage(body: Body, somersaults: float, twists: int, l: float, shape_time: float, profile: str,
+                      rtol: float, atol: float, scan_points: int) -> Dive: ...
+def _build_five_stage(body: Body, somersaults: float, twists: int, l: float, shape_time: float, profile: str,
+                      rtol: float, atol: float, scan_points: int) -> Dive: ...
+def _kick_timing_energies(body: Body, L0: ArrayLike, rest: Stage, taus: list[float], move: Stage, rtol: float,
+                          atol: float) -> NDArray[np.float64]: ...
+def _scan(body: Body, stages: list[Stage], L0: ArrayLike, axes: list[tuple[str, int, list[float], float]], rtol: float,
+          atol: float, threads: int, summaries: bool, integrals: bool) -> _ScanResult: ...
