@@ -36,7 +36,21 @@ struct Broadcast {
 inline Broadcast broadcast(const std::vector<py::object>& args) {
   py::module_ np = py::module_::import("numpy");
   py::list converted;
-  for (const auto& a : args) converted.append(np.attr("asarray")(a, "dtype"_a = "float64"));
+  for (const auto& a : args) {
+    // Numbers or arrays of numbers only: None, text and other objects are a TypeError (numpy would
+    // turn None into NaN and parse strings).
+    const auto wrong = [&] {
+      return py::type_error("expected a number or an array of numbers, got " +
+                            std::string(py::str(py::type::of(a).attr("__name__"))));
+    };
+    if (a.is_none() || py::isinstance<py::str>(a) || py::isinstance<py::bytes>(a)) throw wrong();
+    try {
+      converted.append(np.attr("asarray")(a, "dtype"_a = "float64"));
+    } catch (py::error_already_set& e) {
+      if (e.matches(PyExc_ValueError) || e.matches(PyExc_TypeError)) throw wrong();
+      throw;
+    }
+  }
   py::tuple together = np.attr("broadcast_arrays")(*converted);
   Broadcast b;
   for (auto item : together) b.arrays.push_back(Array::ensure(item));
