@@ -37,19 +37,8 @@ def _model(args: argparse.Namespace) -> str:
 
 
 def _dive(args: argparse.Namespace) -> str:
-    from .dives import build_dive
-    from .fina import dive_from_code
-
     options = dict(profile=args.profile, mechanism=args.mechanism, rtol=args.rtol, atol=args.rtol, body=_body(args))
-    if args.code is not None:
-        if args.somersaults is not None or args.twists is not None:
-            raise ValueError("give either a dive code or --somersaults/--twists, not both")
-        result = dive_from_code(args.code, args.l, args.shape_time, **options)
-    else:
-        somersaults = 1.5 if args.somersaults is None else args.somersaults
-        twists = 5 if args.twists is None else args.twists
-        result = build_dive(somersaults, twists, args.l, args.shape_time, **options)
-    return result.format(args.format)
+    return _build(args, **options).format(args.format)
 
 
 def _table(args: argparse.Namespace) -> str:
@@ -147,21 +136,42 @@ def _plot(args: argparse.Namespace) -> str:
 
 def _animate(args: argparse.Namespace) -> str:
     from . import animation
-    from .dives import build_dive
-    from .fina import dive_from_code
 
     body = _body(args)
-    options = dict(mechanism=args.mechanism, body=body)
-    if args.code is not None:
-        if args.somersaults is not None or args.twists is not None:
-            raise ValueError("give either a dive code or --somersaults/--twists, not both")
-        dive = dive_from_code(args.code, args.l, args.shape_time, **options)
-    else:
-        dive = build_dive(1.5 if args.somersaults is None else args.somersaults, 5 if args.twists is None else args.twists,
-                          args.l, args.shape_time, **options)
+    dive = _build(args, mechanism=args.mechanism, body=body)
     out = args.out or f"{dive.name or 'dive'}.gif"
     animation.animate(dive, out, fps=args.fps, speed=args.speed, size=(args.size, args.size), body=body)
     return f"wrote {out} ({dive.total_time / args.speed:.2f} s at {args.fps:g} frames per second)"
+
+
+def _body_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--body", default="frohlich",
+                        help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
+                        "or a .json/.toml file")
+
+
+def _dive_options(parser: argparse.ArgumentParser, defaults: bool = True) -> None:
+    """--somersaults, --twists, --l and --shape-time of the dive a command builds or shows."""
+    parser.add_argument("--somersaults", type=_positive(float), help="somersaults m (default 1.5)")
+    parser.add_argument("--twists", type=_positive(int), help="whole twists n (default 5)")
+    parser.add_argument("--l", type=_positive(float), default=100.0 if defaults else None,
+                        help="angular momentum l in kg m^2/s (default 100)")
+    parser.add_argument("--shape-time", type=_positive(float), default=0.25 if defaults else None,
+                        help="duration tau_shape of each arm move in s (default 0.25)")
+
+
+def _build(args: argparse.Namespace, **options):
+    """The dive of a FINA code, or of --somersaults and --twists."""
+    from .dives import build_dive
+    from .fina import dive_from_code
+
+    if args.code is not None:
+        if args.somersaults is not None or args.twists is not None:
+            raise ValueError("give either a dive code or --somersaults/--twists, not both")
+        return dive_from_code(args.code, args.l, args.shape_time, **options)
+    somersaults = 1.5 if args.somersaults is None else args.somersaults
+    twists = 5 if args.twists is None else args.twists
+    return build_dive(somersaults, twists, args.l, args.shape_time, **options)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -174,9 +184,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     model = commands.add_parser("model", help="the body model's I_s, J_t, p, X, Y and a_0..a_7 (kg m^2, rad)")
     model.add_argument("--format", choices=["text", "json"], default="text", help="output format (default: text)")
-    model.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
-                      "or a .json/.toml file")
+    _body_option(model)
     model.set_defaults(run=_model)
 
     dive = commands.add_parser(
@@ -187,20 +195,14 @@ def build_parser() -> argparse.ArgumentParser:
         "dynamic phase 2 E_i tau_i / l (rad), somersaults m_i and twists n_i.",
     )
     dive.add_argument("code", nargs="?", help="FINA code of a forward twisting dive in free position, e.g. 513XD")
-    dive.add_argument("--somersaults", type=_positive(float), help="somersaults m (default 1.5)")
-    dive.add_argument("--twists", type=_positive(int), help="whole twists n (default 5)")
-    dive.add_argument("--l", type=_positive(float), default=100.0, help="angular momentum l in kg m^2/s (default 100)")
-    dive.add_argument("--shape-time", type=_positive(float), default=0.25,
-                      help="duration tau_shape of each arm move in s (default 0.25)")
+    _dive_options(dive)
     dive.add_argument("--profile", choices=["cubic", "quintic", "linear"], default="cubic",
                       help="arm motion profile of each move (default: cubic, the paper's)")
     dive.add_argument("--mechanism", choices=["auto", "nine-stage", "five-stage"], default="auto",
                       help="9-stage (fig:9stage), 5-stage (fig:5stage) or auto (9-stage where it exists)")
     dive.add_argument("--rtol", type=_positive(float), default=1e-10, help="integration tolerance (default 1e-10)")
     dive.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
-    dive.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
-                      "or a .json/.toml file")
+    _body_option(dive)
     dive.set_defaults(run=_dive)
 
     table = commands.add_parser(
@@ -214,9 +216,7 @@ def build_parser() -> argparse.ArgumentParser:
     table.add_argument("--twists", type=_positive(int), help="twists n (default 5)")
     table.add_argument("--l", type=_positive(float), default=100.0, help="angular momentum l in kg m^2/s (default 100)")
     table.add_argument("--format", choices=FORMATS, default="text", help="output format (default: text)")
-    table.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
-                      "or a .json/.toml file")
+    _body_option(table)
     table.set_defaults(run=_table)
 
     scan = commands.add_parser(
@@ -240,9 +240,7 @@ def build_parser() -> argparse.ArgumentParser:
     scan.add_argument("--rtol", type=_positive(float), default=1e-10, help="integration tolerance (default 1e-10)")
     scan.add_argument("--out", help="write the CSV to this file instead of stdout")
     scan.add_argument("--quiet", action="store_true", help="no progress bar")
-    scan.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
-                      "or a .json/.toml file")
+    _body_option(scan)
     scan.set_defaults(run=_scan)
 
     plot = commands.add_parser(
@@ -254,14 +252,9 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("name", nargs="?", help="the figure, e.g. Lsphereall, E5slow (see --list)")
     plot.add_argument("--list", action="store_true", help="list the figures")
     plot.add_argument("--out", help="output file, .png, .pdf or .svg (default NAME.png)")
-    plot.add_argument("--somersaults", type=_positive(float), help="somersaults m of the dive shown (default 1.5)")
-    plot.add_argument("--twists", type=_positive(int), help="twists n of the dive shown (default 5)")
-    plot.add_argument("--l", type=_positive(float), help="angular momentum l in kg m^2/s (default 100)")
-    plot.add_argument("--shape-time", type=_positive(float), help="duration of each arm move in s (default 0.25)")
+    _dive_options(plot, defaults=False)
     plot.add_argument("--dpi", type=_positive(int), default=150, help="resolution of a .png (default 150)")
-    plot.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
-                      "or a .json/.toml file")
+    _body_option(plot)
     plot.set_defaults(run=_plot)
 
     animate = commands.add_parser(
@@ -272,20 +265,14 @@ def build_parser() -> argparse.ArgumentParser:
     )
     animate.add_argument("code", nargs="?", help="FINA code, e.g. 513XD")
     animate.add_argument("--out", help="output file .gif, .mp4 or .html (default CODE.gif)")
-    animate.add_argument("--somersaults", type=_positive(float), help="somersaults m (default 1.5)")
-    animate.add_argument("--twists", type=_positive(int), help="whole twists n (default 5)")
-    animate.add_argument("--l", type=_positive(float), default=100.0, help="angular momentum l in kg m^2/s (default 100)")
-    animate.add_argument("--shape-time", type=_positive(float), default=0.25,
-                         help="duration tau_shape of each arm move in s (default 0.25)")
+    _dive_options(animate)
     animate.add_argument("--mechanism", choices=["auto", "nine-stage", "five-stage"], default="auto",
                          help="9-stage, 5-stage or auto (as for dive)")
     animate.add_argument("--speed", type=_positive(float), default=1.0,
                          help="playback speed: 1 is real time, 0.25 four times slower (default 1)")
     animate.add_argument("--fps", type=_positive(float), default=25.0, help="frames per second (default 25)")
     animate.add_argument("--size", type=_positive(int), default=480, help="picture size in pixels (default 480)")
-    animate.add_argument("--body", default="frohlich",
-                      help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
-                      "or a .json/.toml file")
+    _body_option(animate)
     animate.set_defaults(run=_animate)
     return parser
 
