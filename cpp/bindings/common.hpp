@@ -9,6 +9,7 @@
 #include <divecore/divecore.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace divecore_bindings {
@@ -71,6 +72,21 @@ template <class F>
 void each(py::ssize_t n, F&& f) {
   py::gil_scoped_release release;
   for (py::ssize_t i = 0; i < n; ++i) f(i);
+}
+
+template <class F, std::size_t... K>
+py::object elementwise(F f, const Broadcast& b, std::index_sequence<K...>) {
+  Array out = b.output();
+  double* o = out.mutable_data();
+  each(b.size, [&](py::ssize_t i) { o[i] = f(b.data(K)[i]...); });
+  return scalar_or_array(out);
+}
+
+/// f applied elementwise over broadcast arguments: a numpy float64 array of their shape (a numpy
+/// scalar for scalars), the loop without the GIL.
+template <class F, class... Args>
+py::object elementwise(F f, const Args&... args) {
+  return elementwise(f, broadcast({py::object(args)...}), std::index_sequence_for<Args...>{});
 }
 
 inline divecore::Shape shape_at(const Broadcast& b, std::size_t first, int dims, py::ssize_t i) {

@@ -12,32 +12,16 @@ PYBIND11_MODULE(_core, m) {
 
   // --- elliptic functions -------------------------------------------------------------------
   m.def("ellipk", [](py::object mm) {
-    const Broadcast b = broadcast({mm});
-    Array out = b.output();
-    double* o = out.mutable_data();
-    each(b.size, [&](py::ssize_t i) { o[i] = divecore::ellipk(b.data(0)[i]); });
-    return scalar_or_array(out);
+    return elementwise([](double m) { return divecore::ellipk(m); }, mm);
   }, "m"_a, "Complete elliptic integral of the first kind K(m), parameter m = k^2 in [0, 1).");
   m.def("ellipe", [](py::object mm) {
-    const Broadcast b = broadcast({mm});
-    Array out = b.output();
-    double* o = out.mutable_data();
-    each(b.size, [&](py::ssize_t i) { o[i] = divecore::ellipe(b.data(0)[i]); });
-    return scalar_or_array(out);
+    return elementwise([](double m) { return divecore::ellipe(m); }, mm);
   }, "m"_a, "Complete elliptic integral of the second kind E(m), parameter m = k^2 in [0, 1].");
   m.def("ellippi", [](py::object n, py::object mm) {
-    const Broadcast b = broadcast({n, mm});
-    Array out = b.output();
-    double* o = out.mutable_data();
-    each(b.size, [&](py::ssize_t i) { o[i] = divecore::ellippi(b.data(0)[i], b.data(1)[i]); });
-    return scalar_or_array(out);
+    return elementwise([](double n, double m) { return divecore::ellippi(n, m); }, n, mm);
   }, "n"_a, "m"_a, "Complete elliptic integral of the third kind Pi(n, m), n < 1, m in [0, 1).");
   m.def("ellipf", [](py::object phi, py::object mm) {
-    const Broadcast b = broadcast({phi, mm});
-    Array out = b.output();
-    double* o = out.mutable_data();
-    each(b.size, [&](py::ssize_t i) { o[i] = divecore::ellipf(b.data(0)[i], b.data(1)[i]); });
-    return scalar_or_array(out);
+    return elementwise([](double phi, double m) { return divecore::ellipf(phi, m); }, phi, mm);
   }, "phi"_a, "m"_a, "Incomplete elliptic integral of the first kind F(phi | m), m in [0, 1).");
   m.def("ellipj", [](py::object u, py::object mm) {
     const Broadcast b = broadcast({u, mm});
@@ -194,18 +178,10 @@ PYBIND11_MODULE(_core, m) {
   m.def("energy", [](const Eigen::Matrix3d& inertia, const Eigen::Vector3d& L) { return divecore::energy(inertia, L); },
         "inertia"_a, "L"_a, "E = L . I^-1 L / 2 (eq:conserveE).");
   m.def("period", [](const Eigen::Matrix3d& inertia, py::object e, py::object l) {
-    const Broadcast b = broadcast({e, l});
-    Array out = b.output();
-    double* o = out.mutable_data();
-    each(b.size, [&](py::ssize_t i) { o[i] = divecore::period(inertia, b.data(0)[i], b.data(1)[i]); });
-    return scalar_or_array(out);
+    return elementwise([&inertia](double energy, double momentum) { return divecore::period(inertia, energy, momentum); }, e, l);
   }, "inertia"_a, "energy"_a, "l"_a, "T(E, I) of eq:T for momentum l; energy and l broadcast.");
   m.def("solid_angle", [](const Eigen::Matrix3d& inertia, py::object e, py::object l) {
-    const Broadcast b = broadcast({e, l});
-    Array out = b.output();
-    double* o = out.mutable_data();
-    each(b.size, [&](py::ssize_t i) { o[i] = divecore::solid_angle(inertia, b.data(0)[i], b.data(1)[i]); });
-    return scalar_or_array(out);
+    return elementwise([&inertia](double energy, double momentum) { return divecore::solid_angle(inertia, energy, momentum); }, e, l);
   }, "inertia"_a, "energy"_a, "l"_a, "S(E / l^2, I) of eq:S for momentum l; energy and l broadcast.");
   py::class_<divecore::RigidOrbit>(m, "RigidOrbit",
                                    "The rigid body's orbit through L0 at t = 0, exact in Jacobi elliptic functions "
