@@ -259,6 +259,14 @@ inline ScanResult scan(const Body& body, const std::vector<Stage>& stages, const
     }
   }
 
+  // Shape-only work, once: the inertia at each stage's start (rests) and end (energies).
+  std::vector<Eigen::Matrix3d> start_inertia(stages.size()), end_inverse(stages.size());
+  for (std::size_t s = 0; s < stages.size(); ++s) {
+    start_inertia[s] = body.inertia(stages[s].start_shape());
+    end_inverse[s] = body.inertia(stages[s].end_shape()).inverse();
+  }
+  const auto end_energy = [&](std::size_t s, const Eigen::Vector3d& L) { return 0.5 * L.dot(end_inverse[s] * L); };
+
   const auto evaluate = [&](std::vector<Stage>& list, std::size_t point, long& rhs_calls, long& fallbacks) {
     Eigen::Vector3d start;
     configure(list, start, point);
@@ -279,7 +287,7 @@ inline ScanResult scan(const Body& body, const std::vector<Stage>& stages, const
       y.head<3>() = L;
       long calls = 0;
       if (!integrals && list[s].kind() == StageKind::rest) {
-        const RigidOrbit orbit(body.inertia(list[s].start_shape()), L);
+        const RigidOrbit orbit(start_inertia[s], L);
         summary.duration = list[s].duration();
         summary.end = orbit(summary.duration);
         summary.energy = orbit.energy();
@@ -294,7 +302,7 @@ inline ScanResult scan(const Body& body, const std::vector<Stage>& stages, const
         summary.area = y[4];
         summary.twists = y[5] / detail::two_pi;
         summary.somersaults = (summary.dynamic_phase - summary.area / (l * l)) / detail::two_pi;
-        summary.end_energy = energy(body.inertia(list[s].end_shape()), summary.end);
+        summary.end_energy = end_energy(s, summary.end);
         summary.rhs_calls = calls;
       } else {
         fallbacks += tables[s] ? 1 : 0;
@@ -315,7 +323,7 @@ inline ScanResult scan(const Body& body, const std::vector<Stage>& stages, const
         out.stage_end_energy[at] = summary.end_energy;
       }
     }
-    out.energy[point] = energy(body.inertia(list.back().end_shape()), L);
+    out.energy[point] = end_energy(list.size() - 1, L);
     for (int k = 0; k < 3; ++k) out.end[3 * point + k] = L[k];
     out.duration[point] = duration;
     out.somersaults[point] = somersaults;
