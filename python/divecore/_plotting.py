@@ -2,7 +2,14 @@
 
 from __future__ import annotations
 
-__all__ = ["_add_3d", "_figure"]
+import math
+
+__all__ = ["FORMATS", "SHAPES", "_add_3d", "_figure"]
+
+#: the rest shapes (alpha_l, alpha_r) by arm code (U up = pi, D down = 0), left letter first
+SHAPES = {"UU": (math.pi, math.pi), "DU": (0.0, math.pi), "UD": (math.pi, 0.0), "DD": (0.0, 0.0)}
+#: the file formats a figure is saved in
+FORMATS = ("png", "pdf", "svg")
 
 
 def _figure(**kwargs):

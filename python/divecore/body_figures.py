@@ -47,7 +47,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ._core import Body
-from ._plotting import _add_3d, _figure
+from ._plotting import FORMATS, SHAPES, _add_3d, _figure
 from .bodies import resolve_body
 
 __all__ = [
@@ -65,8 +65,6 @@ __all__ = [
 ]
 
 PI = math.pi
-_SHAPES = {"UU": (PI, PI), "DU": (0.0, PI), "UD": (PI, 0.0), "DD": (0.0, 0.0)}
-_FORMATS = ("png", "pdf", "svg")
 # per arm letter: (start position, end position); U up, D down, H raised, L lowered
 _ARM_MOVES = {"U": ("U", "U"), "D": ("D", "D"), "H": ("D", "U"), "L": ("U", "D")}
 _SEGMENT_COLORS = ("0.80", "C0", "C1")
@@ -84,9 +82,9 @@ def _body(body) -> Body:
 def _shape(shape) -> tuple[str, tuple[float, float]]:
     """(name, (alpha_l, alpha_r)) of a shape given by its code ("DU": left down, right up) or angles."""
     if isinstance(shape, str):
-        if shape not in _SHAPES:
-            raise ValueError(f"shape {shape!r} is not one of {', '.join(_SHAPES)} (or give (alpha_l, alpha_r))")
-        return shape, _SHAPES[shape]
+        if shape not in SHAPES:
+            raise ValueError(f"shape {shape!r} is not one of {', '.join(SHAPES)} (or give (alpha_l, alpha_r))")
+        return shape, SHAPES[shape]
     al, ar = (float(a) for a in shape)
     return f"({al:.3g}, {ar:.3g})", (al, ar)
 

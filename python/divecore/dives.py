@@ -14,7 +14,6 @@ from .tables import Column, Table
 
 __all__ = ["DiveImpossible", "DiveResult", "build_dive", "kick_timing_energies"]
 
-_SHAPES = {"UU": "UU", "DU": "DU", "UD": "UD", "DD": "DD"}
 
 _COLUMNS = [
     Column("stage", "Stage", format="d"),

@@ -23,7 +23,7 @@ import numpy as np
 
 from . import _core
 from ._core import Body, RigidOrbit
-from ._plotting import _add_3d, _figure
+from ._plotting import FORMATS, SHAPES, _add_3d, _figure
 from .bodies import resolve_body
 from .body_figures import BODY_FIGURES
 
@@ -45,8 +45,6 @@ __all__ = [
 ]
 
 PI = math.pi
-_SHAPES = {"UU": (PI, PI), "DU": (0.0, PI), "UD": (PI, 0.0), "DD": (0.0, 0.0)}
-_FORMATS = ("png", "pdf", "svg")
 _MOMENTUM = r"kg m$^2$/s"
 _ENERGY = "J"
 _COLORS = ("C0", "C1", "C2", "C3")
@@ -198,7 +196,7 @@ def E5tk(l: float = 100.0, kicks=("HU", "HL"), samples: int = 801, periods: floa
     if isinstance(kicks, str):
         kicks = (kicks,)
     X = -body.tilt("LU")
-    o3 = RigidOrbit(body.inertia(*_SHAPES["DU"]), _core.rotation_x(-X) @ np.array([0.0, l, 0.0]))
+    o3 = RigidOrbit(body.inertia(*SHAPES["DU"]), _core.rotation_x(-X) @ np.array([0.0, l, 0.0]))
     T3 = o3.period
     fig = _figure(figsize=(7.0, 4.6), layout="constrained")
     ax = fig.add_subplot()
@@ -462,11 +460,11 @@ def sphereY(l: float = 100.0, shape: str = "UU", twisting: int = 3, wobbling: in
     orbits, then the wobbling orbits (each one period of `RigidOrbit`), then the poles (0, +-l, 0).
     """
     samples = _check_samples(samples)
-    if shape not in _SHAPES:
-        raise ValueError(f"shape = {shape!r} is not one of {', '.join(_SHAPES)}")
+    if shape not in SHAPES:
+        raise ValueError(f"shape = {shape!r} is not one of {', '.join(SHAPES)}")
     body = _body(body)
-    I = np.asarray(body.inertia(*_SHAPES[shape]), dtype=float)  # noqa: E741
-    p, J = body.principal(*_SHAPES[shape])
+    I = np.asarray(body.inertia(*SHAPES[shape]), dtype=float)  # noqa: E741
+    p, J = body.principal(*SHAPES[shape])
     Rp = _core.rotation_x(p)
     fig = _figure(figsize=(6.8, 6.4))
     ax = _add_3d(fig, 1, 1, 1)
@@ -503,7 +501,7 @@ def rigidorbit(l: float = 100.0, body: Body | None = None, samples: int = 400, *
     [2] the pure somersault l."""
     samples = _check_samples(samples)
     body, X, _, ly = _kick_model(l, body)
-    P, orbit = _orbit_points(body.inertia(*_SHAPES["DU"]), _core.rotation_x(-X) @ ly, samples)
+    P, orbit = _orbit_points(body.inertia(*SHAPES["DU"]), _core.rotation_x(-X) @ ly, samples)
     fig = _figure(figsize=(6.4, 6.0))
     ax = _add_3d(fig, 1, 1, 1)
     _sphere(ax, l)
@@ -526,7 +524,7 @@ def L3kick(l: float = 100.0, kick: str = "HU", body: Body | None = None, samples
     with the pure somersault l. Lines on both axes: [0] L_3, [1] the family, [2] l."""
     samples = _check_samples(samples)
     body, X, _, ly = _kick_model(l, body)
-    P, orbit = _orbit_points(body.inertia(*_SHAPES["DU"]), _core.rotation_x(-X) @ ly, samples)
+    P, orbit = _orbit_points(body.inertia(*SHAPES["DU"]), _core.rotation_x(-X) @ ly, samples)
     F = P @ _core.rotation_x(body.tilt(kick)).T
     fig = _figure(figsize=(12.0, 5.2))
     gs = fig.add_gridspec(1, 3, width_ratios=[1.0, 0.1, 1.3], left=0.03, right=0.98, bottom=0.12, top=0.88)
@@ -633,9 +631,9 @@ def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, *
     stages = kick_model.som2twi_sequence(l, body)
     summary = _core_run(stages, l, body)
     L7 = np.asarray(summary.stages[6].start)
-    P7, _ = _orbit_points(body.inertia(*_SHAPES["DU"]), L7, samples)
+    P7, _ = _orbit_points(body.inertia(*SHAPES["DU"]), L7, samples)
     LR = np.asarray(table.meta["L_R"], dtype=float)
-    PR, _ = _orbit_points(body.inertia(*_SHAPES["UD"]), LR, samples)
+    PR, _ = _orbit_points(body.inertia(*SHAPES["UD"]), LR, samples)
     F = P7 @ _core.rotation_x(Y).T
     before, after = np.asarray(summary.stages[7].start), np.asarray(summary.stages[7].end)
     lt = np.array([0.0, 0.0, -l])
@@ -728,7 +726,7 @@ def render(name: str, path, *, dpi: float = 150, **options):
     if name not in FIGURES:
         raise ValueError(f"figure {name!r} is not one of {', '.join(FIGURES)}")
     suffix = os.path.splitext(os.fspath(path))[1].lower().lstrip(".")
-    if suffix not in _FORMATS:
+    if suffix not in FORMATS:
         raise ValueError(f"path {os.fspath(path)!r}: the format .{suffix} is not one of .png, .pdf, .svg")
     fig = FIGURES[name](**options)
     fig.savefig(path, format=suffix, dpi=dpi)
