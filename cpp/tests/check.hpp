@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <string>
 
 namespace divecore::test {
@@ -55,4 +56,23 @@ inline int report(const char* suite) {
       thrown = true;                         \
     }                                        \
     CHECK(thrown && #expr " throws " #type); \
+  } while (0)
+
+/// expr throws `type` whose what() contains every one of the strings `parts` (the argument's name,
+/// its value, the valid range); any other exception is a failure, not a crash.
+#define CHECK_THROWS_WITH(expr, type, ...)                                                      \
+  do {                                                                                          \
+    std::string caught = "nothing";                                                             \
+    bool matched = false;                                                                       \
+    try {                                                                                       \
+      (void)(expr);                                                                             \
+    } catch (const type& e) {                                                                   \
+      caught = e.what();                                                                        \
+      matched = true;                                                                           \
+      for (const char* part : {__VA_ARGS__}) matched = matched && caught.find(part) != std::string::npos; \
+    } catch (const std::exception& e) {                                                         \
+      caught = std::string("another exception: ") + e.what();                                   \
+    }                                                                                           \
+    ::divecore::test::check(matched, std::string(#expr " throws " #type " naming " #__VA_ARGS__ ", got: ") + caught, \
+                            __FILE__, __LINE__);                                                \
   } while (0)

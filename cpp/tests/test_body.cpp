@@ -34,7 +34,9 @@ Body general_body() {
                Vector3d::UnitY(), 1, 2};
   Segment forearm{"forearm", 1.5, Vector3d(0.05, 0.05, 0.004).asDiagonal(), 1, Vector3d(0, 0, -0.15),
                   Vector3d(0, 0, 0.12), Vector3d::UnitX(), 1, 3};
-  return Body({trunk, left, right, legs, forearm}, {"a", "b", "hip", "elbow"});
+  // The hip flexes both ways: its range is [-pi/2, pi/2].
+  return Body({trunk, left, right, legs, forearm}, {"a", "b", "hip", "elbow"},
+              {{0, pi}, {0, pi}, {-pi / 2, pi / 2}, {0, pi}});
 }
 
 void test_joint_condition(const Body& body, const Shape& s) {
@@ -171,7 +173,7 @@ int main() {
     CHECK_THROWS(Body(segments, body.coordinates()), std::invalid_argument);
     segments = body.segments();
     segments[0].inertia = Vector3d(1, 1, 3).asDiagonal();  // violates the triangle inequality
-    CHECK_THROWS(Body(segments, body.coordinates()), std::invalid_argument);
+    CHECK_THROWS(Body(segments, body.coordinates()), std::domain_error);
     segments = body.segments();
     segments[2].coordinate = 0;  // alpha_r drives nothing
     CHECK_THROWS(Body(segments, body.coordinates()), std::invalid_argument);

@@ -457,7 +457,7 @@ void test_bad_arguments() {
   CHECK(message(options) == "integrate: max_steps = 0 is outside [1, inf)");
   options = good;
   options.initial_step = -0.1;
-  CHECK(message(options) == "integrate: initial_step = -0.10000000000000001 is outside [0, inf)");
+  CHECK(message(options) == "integrate: initial_step = -0.1 is outside [0, inf)");
   options = good;
   options.min_step = nan;
   CHECK(message(options) == "integrate: min_step = nan is not finite");

@@ -149,7 +149,9 @@ int main() {
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Quaterniond q = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
     const Matrix3d frame = q.toRotationMatrix();
-    const Matrix3d inertia = frame * Vector3d(3 + u(rng), 2 + 0.5 * u(rng), 0.5 + 0.2 * u(rng)).asDiagonal() * frame.transpose();
+    // Distinct moments of a rigid body: J_z < J_y < J_x < J_y + J_z (the triangle inequality).
+    const double jz = 0.65 + 0.35 * u(rng), jy = jz + 0.6 + 0.4 * u(rng), jx = jy + (0.5 + 0.4 * u(rng)) * jz;
+    const Matrix3d inertia = frame * Vector3d(jx, jy, jz).asDiagonal() * frame.transpose();
     check_orbit(inertia, 50 * Vector3d(u(rng), u(rng), u(rng)), "random");
   }
 

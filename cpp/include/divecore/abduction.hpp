@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "body.hpp"
 #include "precondition.hpp"
@@ -41,6 +43,7 @@ class AbductionModel {
     DIVECORE_REQUIRE(s.size() == 3 && body.shape_dimension() == 2, fn,
                     "the closed forms need the three-segment model (trunk, left arm, right arm)");
     DIVECORE_REQUIRE(applies(body), fn, "the body is not of the paper's symmetric abduction form (app:components)");
+    range_ = {body.ranges()[0], body.ranges()[1]};
     const Segment &l = s[1], &b = s[0];
     const double mu = l.mass, big_m = body.mass();
     const double alpha = mu * (big_m - mu) / big_m, beta = mu * mu / big_m;
@@ -58,8 +61,10 @@ class AbductionModel {
 
   const std::array<double, 8>& constants() const { return a_; }  ///< a_0 .. a_7
 
-  /// I(alpha_l, alpha_r) from the closed forms of app:components (eq:I3).
+  /// I(alpha_l, alpha_r) from the closed forms of app:components (eq:I3). Precondition (here and
+  /// below): the angles inside the body's ranges, else std::domain_error.
   Eigen::Matrix3d inertia(double left, double right) const {
+    require_angles("AbductionModel::inertia", left, right);
     const double cl = std::cos(left), sl = std::sin(left), cr = std::cos(right), sr = std::sin(right);
     const double cos_plus = cl + cr, sin_plus = sl + sr, cos_minus = cl - cr, sin_minus = sl - sr;
     const double cos2_plus = std::cos(2 * left) + std::cos(2 * right), sin2_minus = std::sin(2 * left) - std::sin(2 * right);
@@ -77,6 +82,7 @@ class AbductionModel {
   /// two sin/cos pairs and a 2x2 solve, for the equations of motion.
   Eigen::Vector3d angular_velocity(double left, double right, double left_rate, double right_rate,
                                    const Eigen::Vector3d& L) const {
+    require_angles("AbductionModel::angular_velocity", left, right);
     const auto& a = a_;
     const double sl = std::sin(left), cl = std::cos(left), sr = std::sin(right), cr = std::cos(right);
     const double cos_plus = cl + cr, sin_plus = sl + sr, cos_minus = cl - cr, sin_minus = sl - sr;
@@ -94,6 +100,7 @@ class AbductionModel {
 
   /// (A_l, A_r) with A = (A_l dalpha_l + A_r dalpha_r, 0, 0) (eq:A3, app:components).
   Eigen::Vector2d momentum_coefficients(double left, double right) const {
+    require_angles("AbductionModel::momentum_coefficients", left, right);
     const auto& a = a_;
     const double cross = a[3] * std::cos(left + right);
     return {a[7] - a[1] * std::cos(left) + a[2] * std::sin(left) - cross,
@@ -101,7 +108,28 @@ class AbductionModel {
   }
 
  private:
+  void require_angles(const char* fn, double left, double right) const {
+    if (!(left >= range_[0].lower - kShapeSlack && left <= range_[0].upper + kShapeSlack &&
+          right >= range_[1].lower - kShapeSlack && right <= range_[1].upper + kShapeSlack)) {
+      Shape shape(2);
+      shape << left, right;
+      throw_outside(fn, shape);
+    }
+  }
+
+  [[noreturn]] void throw_outside(const char* fn, const Shape& shape) const {
+    const char* names[2] = {"alpha_l", "alpha_r"};
+    for (int k = 0; k < 2; ++k) {
+      detail::require_finite(fn, names[k], shape[k]);
+      detail::require_in(shape[k] >= range_[k].lower - kShapeSlack && shape[k] <= range_[k].upper + kShapeSlack, fn,
+                         names[k], shape[k],
+                         ("[" + detail::format_value(range_[k].lower) + ", " + detail::format_value(range_[k].upper) + "]").c_str());
+    }
+    throw std::logic_error("unreachable");
+  }
+
   std::array<double, 8> a_{};
+  std::array<ShapeRange, 2> range_{};
 };
 
 }  // namespace divecore

@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <array>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +19,8 @@ namespace divecore {
 /// Largest number of shape coordinates and of segments: shapes and poses live on the stack.
 inline constexpr int kMaxShape = 8;
 inline constexpr int kMaxSegments = 16;
+/// How far (radians) a shape may stray outside its coordinate's range: rounding, not more.
+inline constexpr double kShapeSlack = 1e-12;
 
 /// The shape: one angle (radians) per joint coordinate, e.g. (alpha_l, alpha_r).
 using Shape = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxShape, 1>;
@@ -28,16 +32,25 @@ struct Pose {
   std::array<Eigen::Vector3d, kMaxSegments> centre;    ///< C_i, with sum_i m_i C_i = 0
 };
 
+/// The interval a shape coordinate may take, in radians: [0, pi] unless the body says otherwise
+/// (the paper's arms go from down, 0, to up, pi).
+struct ShapeRange {
+  double lower = 0;
+  double upper = 3.14159265358979323846;
+};
+
 /// A coupled-rigid-body model (sec:model). Segments form a tree rooted at the reference segment
 /// (index 0, the trunk), listed parents before children. The body frame F_C is the trunk's frame
 /// with its origin at the overall centre of mass.
 ///
 /// Invariant: masses are positive, every inertia is symmetric positive definite and satisfies the
-/// triangle inequality, every shape coordinate drives at least one joint.
+/// triangle inequality, every shape coordinate drives at least one joint and has a finite range
+/// (`ranges`, one per coordinate; empty: [0, pi] each). Every shape given to the body must lie in
+/// the ranges (to 1e-12 rad), else std::domain_error.
 class Body {
  public:
-  Body(std::vector<Segment> segments, std::vector<std::string> coordinates)
-      : segments_(std::move(segments)), coordinates_(std::move(coordinates)) {
+  Body(std::vector<Segment> segments, std::vector<std::string> coordinates, std::vector<ShapeRange> ranges = {})
+      : segments_(std::move(segments)), coordinates_(std::move(coordinates)), ranges_(std::move(ranges)) {
     validate();
     for (const auto& s : segments_) mass_ += s.mass;
   }
@@ -58,12 +71,28 @@ class Body {
 
   const std::vector<Segment>& segments() const { return segments_; }
   const std::vector<std::string>& coordinates() const { return coordinates_; }
+  const std::vector<ShapeRange>& ranges() const { return ranges_; }
   int shape_dimension() const { return static_cast<int>(coordinates_.size()); }
   double mass() const { return mass_; }  ///< M
 
+  /// Whether `shape` has one angle per coordinate, each inside its range (so finite).
+  bool admits(const Shape& shape) const {
+    if (shape.size() != shape_dimension()) return false;
+    for (int k = 0; k < shape.size(); ++k) {
+      if (!(shape[k] >= ranges_[k].lower - kShapeSlack && shape[k] <= ranges_[k].upper + kShapeSlack)) return false;
+    }
+    return true;
+  }
+
+  /// Throws unless admits(shape), naming the coordinate: "fn: shape[0] (alpha_l) = 4 is outside
+  /// [0, 3.1415926535897931]" (std::domain_error; std::invalid_argument for a wrong size or NaN).
+  void require_shape(const Shape& shape, const char* fn, const char* arg = "shape") const {
+    if (!admits(shape)) throw_inadmissible(shape, fn, arg);
+  }
+
   /// R_i and C_i for a shape: the joint condition eq:jointcond solved with sum m_i C_i = 0 (eq:Cb).
   Pose pose(const Shape& shape) const {
-    check_shape("Body::pose", shape, "shape");
+    require_shape(shape, "Body::pose");
     Pose p;
     p.segments = static_cast<int>(segments_.size());
     std::array<Eigen::Vector3d, kMaxSegments> x;  // centre of mass relative to the trunk's
@@ -91,13 +120,13 @@ class Body {
   /// The momentum shift A = sum_i m_i C_i x dC_i/dt + R_i I~_i Omega_i  (eq:A), for the shape
   /// velocity `rate` (rad/s). A is linear in the rate.
   Eigen::Vector3d momentum_shift(const Shape& shape, const Shape& rate) const {
-    check_shape("Body::momentum_shift", rate, "rate");
+    check_rate("Body::momentum_shift", rate);
     return momentum_shift(pose(shape), rate);
   }
 
   /// I and A together, from one pose (what the equations of motion eq:eom need).
   std::pair<Eigen::Matrix3d, Eigen::Vector3d> inertia_and_momentum_shift(const Shape& shape, const Shape& rate) const {
-    check_shape("Body::inertia_and_momentum_shift", rate, "rate");
+    check_rate("Body::inertia_and_momentum_shift", rate);
     const Pose p = pose(shape);
     return {inertia(p), momentum_shift(p, rate)};
   }
@@ -142,11 +171,24 @@ class Body {
   }
 
  private:
-  void check_shape(const char* fn, const Shape& shape, const char* arg) const {
+  [[noreturn]] void throw_inadmissible(const Shape& shape, const char* fn, const char* arg) const {
     DIVECORE_REQUIRE(shape.size() == shape_dimension(), fn,
                     std::string(arg) + " has " + std::to_string(shape.size()) + " coordinates, the body has " +
                         std::to_string(shape_dimension()));
-    for (int k = 0; k < shape.size(); ++k) detail::require_finite(fn, arg, shape[k]);
+    for (int k = 0; k < shape.size(); ++k) {
+      const std::string where = std::string(arg) + "[" + std::to_string(k) + "] (" + coordinates_[k] + ")";
+      detail::require_finite(fn, where.c_str(), shape[k]);
+      const ShapeRange& r = ranges_[k];
+      detail::require_in(shape[k] >= r.lower - kShapeSlack && shape[k] <= r.upper + kShapeSlack, fn, where.c_str(), shape[k],
+                         ("[" + detail::format_value(r.lower) + ", " + detail::format_value(r.upper) + "]").c_str());
+    }
+    throw std::logic_error("Body::require_shape: unreachable");
+  }
+
+  void check_rate(const char* fn, const Shape& rate) const {
+    DIVECORE_REQUIRE(rate.size() == shape_dimension(), fn,
+                    "rate has " + std::to_string(rate.size()) + " coordinates, the body has " + std::to_string(shape_dimension()));
+    detail::require_finite_vector(fn, "rate", rate);
   }
 
   void validate() {
@@ -155,31 +197,34 @@ class Body {
     DIVECORE_REQUIRE(n >= 1 && n <= kMaxSegments, fn,
                     "a body has 1 to " + std::to_string(kMaxSegments) + " segments, got " + std::to_string(n));
     DIVECORE_REQUIRE(static_cast<int>(coordinates_.size()) <= kMaxShape, fn,
-                    "a body has at most " + std::to_string(kMaxShape) + " shape coordinates");
+                    "a body has at most " + std::to_string(kMaxShape) + " shape coordinates, got " +
+                        std::to_string(coordinates_.size()));
+    if (ranges_.empty()) ranges_.assign(coordinates_.size(), ShapeRange{});
+    DIVECORE_REQUIRE(ranges_.size() == coordinates_.size(), fn,
+                    std::to_string(ranges_.size()) + " shape ranges for " + std::to_string(coordinates_.size()) +
+                        " coordinates");
+    for (std::size_t k = 0; k < ranges_.size(); ++k) {
+      const ShapeRange& r = ranges_[k];
+      DIVECORE_REQUIRE(std::isfinite(r.lower) && std::isfinite(r.upper) && r.lower < r.upper, fn,
+                      "the range of '" + coordinates_[k] + "' = [" + detail::format_value(r.lower) + ", " +
+                          detail::format_value(r.upper) + "] is not a finite interval with lower < upper");
+    }
     std::vector<int> used(coordinates_.size(), 0);
     for (int i = 0; i < n; ++i) {
       Segment& s = segments_[i];
+      check_segment(s, fn);
       const std::string who = "segment '" + s.name + "'";
-      DIVECORE_REQUIRE(std::isfinite(s.mass) && s.mass > 0, fn, who + ": mass must be positive and finite");
-      DIVECORE_REQUIRE(s.inertia.allFinite(), fn, who + ": inertia must be finite");
-      DIVECORE_REQUIRE((s.inertia - s.inertia.transpose()).norm() <= 1e-12 * s.inertia.norm(), fn,
-                      who + ": inertia must be symmetric");
-      const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s.inertia).eigenvalues();
-      DIVECORE_REQUIRE(moments.minCoeff() > 0, fn, who + ": inertia must be positive definite");
-      const double slack = 1e-12 * moments.sum();
-      DIVECORE_REQUIRE(moments[2] <= moments[0] + moments[1] + slack, fn,
-                      who + ": principal moments violate the triangle inequality");
       if (i == 0) {
-        DIVECORE_REQUIRE(s.parent == -1, fn, "segment 0 is the reference segment and has parent -1");
+        DIVECORE_REQUIRE(s.parent == -1, fn, "segment 0 is the reference segment and has parent -1, got " +
+                                                 std::to_string(s.parent));
         continue;
       }
-      DIVECORE_REQUIRE(s.parent >= 0 && s.parent < i, fn, who + ": the parent must be listed before the segment");
+      DIVECORE_REQUIRE(s.parent >= 0 && s.parent < i, fn,
+                      who + ": parent = " + std::to_string(s.parent) + " is outside [0, " + std::to_string(i) +
+                          ") (parents are listed before their children)");
       DIVECORE_REQUIRE(s.coordinate >= 0 && s.coordinate < static_cast<int>(coordinates_.size()), fn,
-                      who + ": joint coordinate index out of range");
-      DIVECORE_REQUIRE(s.joint_on_parent.allFinite() && s.joint_on_self.allFinite(), fn,
-                      who + ": joint vectors must be finite");
-      DIVECORE_REQUIRE(s.axis.allFinite() && s.axis.norm() > 0, fn, who + ": joint axis must be a non-zero vector");
-      DIVECORE_REQUIRE(s.direction == 1 || s.direction == -1, fn, who + ": direction must be +1 or -1");
+                      who + ": coordinate = " + std::to_string(s.coordinate) + " is outside [0, " +
+                          std::to_string(coordinates_.size()) + ")");
       s.axis.normalize();
       ++used[s.coordinate];
     }
@@ -190,6 +235,7 @@ class Body {
 
   std::vector<Segment> segments_;
   std::vector<std::string> coordinates_;
+  std::vector<ShapeRange> ranges_;
   double mass_ = 0;
 };
 

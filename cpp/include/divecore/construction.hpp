@@ -92,7 +92,7 @@ inline void validate(const char* fn, const DiveRequest& request) {
   DIVECORE_REQUIRE(request.twists >= 1, fn, "twists = " + std::to_string(request.twists) + " is outside [1, inf)");
   DIVECORE_REQUIRE(request.l > 0, fn, "l = " + format_value(request.l) + " is outside (0, inf)");
   DIVECORE_REQUIRE(request.shape_time > 0, fn, "shape_time = " + format_value(request.shape_time) + " is outside (0, inf)");
-  DIVECORE_REQUIRE(request.scan_points >= 8, fn, "scan_points must be at least 8");
+  DIVECORE_REQUIRE(request.scan_points >= 8, fn, "scan_points = " + std::to_string(request.scan_points) + " is outside [8, inf)");
 }
 
 /// Times t > 0 in a rigid twisting stage where L_x = s a_x cn(omega (t + c)) = 0, i.e.
@@ -152,8 +152,10 @@ inline std::vector<double> kick_timing_energies(const Body& body, const Eigen::V
                                                 const std::vector<double>& taus, const Stage& move,
                                                 const RunOptions& options) {
   const char* fn = "kick_timing_energies";
-  DIVECORE_REQUIRE(rest.kind() == StageKind::rest, fn, "the first stage must be a rest");
-  DIVECORE_REQUIRE(move.kind() != StageKind::rest, fn, "the second stage must be a move or a kick");
+  DIVECORE_REQUIRE(rest.kind() == StageKind::rest, fn,
+                   std::string("rest = '") + rest.code() + "' is a " + kind_name(rest.kind()) + ", not a rest");
+  DIVECORE_REQUIRE(move.kind() != StageKind::rest, fn, "move = '" + move.code() + "' is a rest, not a move or a kick");
+  detail::require_continuous(fn, {rest, move});
   const RigidOrbit orbit(body.inertia(rest.start_shape()), L0);
   std::vector<double> out(taus.size());
   for (std::size_t k = 0; k < taus.size(); ++k) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,13 @@
 #include "stage.hpp"
 
 namespace divecore {
+
+/// A stage whose integration failed (too many steps, or the step size fell below rounding):
+/// not bad input, but more work than the options allow. The message names the stage and the time.
+class IntegrationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Accuracy and method of a run.
 struct RunOptions {
@@ -39,8 +47,13 @@ struct RunOptions {
 /// rate dlambda/dt, and dq/dt of eq:eoo.
 class StageDynamics {
  public:
+  /// Precondition: the schedule's shapes inside the body's ranges; l > 0 finite.
   StageDynamics(const Body& body, const ShapeSchedule& schedule, double l)
       : body_(&body), schedule_(&schedule), l_(l), moving_(schedule.moving()) {
+    body.require_shape(schedule.start(), "StageDynamics", "start shape");
+    body.require_shape(schedule.end(), "StageDynamics", "end shape");
+    detail::require_finite("StageDynamics", "l", l);
+    detail::require_in(l > 0, "StageDynamics", "l", l, "(0, inf)");
     if (!moving_) rest_inverse_ = body.inertia(schedule.start()).inverse();
     if (moving_ && AbductionModel::applies(body)) closed_.emplace(body);
   }
@@ -159,10 +172,15 @@ template <class Observer = ode::NoObserver>
 StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector3d& L0, const Eigen::Vector4d& q0,
                        const RunOptions& options = {}, Observer&& observer = {}) {
   const char* fn = "run_stage";
-  DIVECORE_REQUIRE(L0.allFinite() && q0.allFinite(), fn, "L and q must be finite");
+  detail::require_finite_vector(fn, "L", L0);
   const double l = L0.norm();
-  DIVECORE_REQUIRE(l > 0, fn, "L must be non-zero");
-  DIVECORE_REQUIRE(std::abs(q0.norm() - 1) < 1e-6, fn, "q must be a unit quaternion");
+  DIVECORE_REQUIRE(l > 0, fn, "L = (0, 0, 0): the momentum must be non-zero");
+  detail::require_unit_quaternion(fn, q0);
+  if (!body.admits(stage.start_shape()) || !body.admits(stage.end_shape())) {
+    const std::string where = "stage '" + stage.code() + "' ";
+    body.require_shape(stage.start_shape(), fn, (where + "start shape").c_str());
+    body.require_shape(stage.end_shape(), fn, (where + "end shape").c_str());
+  }
   StageSummary s;
   s.code = stage.code();
   s.kind = stage.kind();
@@ -235,8 +253,10 @@ StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector
   const ode::Result<MotionState> result =
       ode::integrate(rhs, 0.0, detail::start_state(L0, q0), s.duration, integration, observer);
   if (result.status != ode::Status::success) {
-    throw std::runtime_error(std::string(fn) + ": the integration of stage '" + stage.code() + "' failed (" +
-                             ode::to_string(result.status) + " at t = " + detail::format_value(result.t) + ")");
+    throw IntegrationError(std::string(fn) + ": the integration of stage '" + stage.code() + "' failed (" +
+                           ode::to_string(result.status) + " at t = " + detail::format_value(result.t) + " of " +
+                           detail::format_value(s.duration) + " s; raise max_steps = " + std::to_string(options.max_steps) +
+                           " or loosen rtol = " + detail::format_value(options.rtol) + ")");
   }
   const MotionState& y = result.y;
   s.end = y.segment<3>(motion::L);
@@ -259,9 +279,29 @@ struct SequenceSummary {
   Eigen::Vector4d end_orientation = Eigen::Vector4d::UnitX();
 };
 
-/// Run the stages one after the other, each from where the last ended.
+namespace detail {
+
+/// Throws std::invalid_argument unless each stage starts in the shape where the one before ends
+/// (to kShapeSlack): a jump of shape is a kick, and must be asked for as one.
+inline void require_continuous(const char* fn, const std::vector<Stage>& stages) {
+  for (std::size_t k = 1; k < stages.size(); ++k) {
+    const Shape &end = stages[k - 1].end_shape(), &start = stages[k].start_shape();
+    if (end.size() == start.size() && (end - start).cwiseAbs().maxCoeff() <= kShapeSlack) continue;
+    if (end.size() == 0 && start.size() == 0) continue;
+    throw std::invalid_argument(std::string(fn) + ": stage " + std::to_string(k) + " ('" + stages[k].code() +
+                                "') starts in shape " + format_vector(start) + " but stage " + std::to_string(k - 1) +
+                                " ('" + stages[k - 1].code() + "') ends in " + format_vector(end) +
+                                ": insert a move or a kick between them");
+  }
+}
+
+}  // namespace detail
+
+/// Run the stages one after the other from L0, q0, each from where the last ended.
+/// Precondition: the shape continuous from stage to stage (detail::require_continuous).
 inline SequenceSummary run_sequence(const Body& body, const std::vector<Stage>& stages, const Eigen::Vector3d& L0,
                                     const Eigen::Vector4d& q0, const RunOptions& options = {}) {
+  detail::require_continuous("run_sequence", stages);
   SequenceSummary total;
   Eigen::Vector3d L = L0;
   Eigen::Vector4d q = q0;
@@ -297,10 +337,13 @@ inline Trajectory sample_sequence(const Body& body, const std::vector<Stage>& st
                                   const Eigen::Vector4d& q0, const std::vector<double>& times,
                                   const RunOptions& options = {}) {
   const char* fn = "sample_sequence";
+  detail::require_continuous(fn, stages);
   for (std::size_t k = 0; k < times.size(); ++k) {
     detail::require_finite(fn, "times", times[k]);
-    DIVECORE_REQUIRE(k == 0 || times[k] >= times[k - 1], fn, "times must be ascending");
-    DIVECORE_REQUIRE(times[k] >= 0, fn, "times must be >= 0 (seconds from the start of the sequence)");
+    DIVECORE_REQUIRE(k == 0 || times[k] >= times[k - 1], fn,
+                     "times[" + std::to_string(k) + "] = " + detail::format_value(times[k]) + " is before times[" +
+                         std::to_string(k - 1) + "] = " + detail::format_value(times[k - 1]) + " (times must be ascending)");
+    detail::require_in(times[k] >= 0, fn, "times", times[k], "[0, inf) (seconds from the start of the sequence)");
   }
   RunOptions integrated = options;
   integrated.exact_rigid = false;  // dense output comes from the integration

@@ -23,6 +23,8 @@ namespace divecore {
 /// and eq:A3), so that the kick is the rotation R_x(Theta) of eq:Lkick; otherwise std::domain_error.
 inline double tilt(const Body& body, const Shape& from, const Shape& to) {
   static const GaussLegendre rule(48);
+  body.require_shape(from, "tilt", "start");
+  body.require_shape(to, "tilt", "end");
   const Shape delta = to - from;
   double off_axis = 0, scale = 0;
   const double theta = rule.integrate([&](double s) {

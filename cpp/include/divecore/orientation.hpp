@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <string>
 
 #include "precondition.hpp"
 
@@ -19,8 +20,21 @@ inline Eigen::Vector4d quaternion_rate(const Eigen::Vector4d& q, const Eigen::Ve
                                q[0] * omega[2] + q[1] * omega[1] - q[2] * omega[0]);
 }
 
+namespace detail {
+
+/// Throws std::invalid_argument unless q is a finite unit quaternion (| |q| - 1 | <= 1e-6).
+inline void require_unit_quaternion(const char* fn, const Eigen::Vector4d& q, const char* arg = "q") {
+  require_finite_vector(fn, arg, q);
+  DIVECORE_REQUIRE(std::abs(q.norm() - 1) <= 1e-6, fn,
+                   std::string(arg) + " = " + format_vector(q) + " is not a unit quaternion (|q| = " + format_value(q.norm()) + ")");
+}
+
+}  // namespace detail
+
 /// R(q) = 2 (q q^t + q0 hat(q)) + (q0^2 - q . q) 1 for q = (q0, q1, q2, q3) (app:eoo), normalised.
+/// Precondition: q a unit quaternion (to 1e-6).
 inline Eigen::Matrix3d rotation_of(const Eigen::Vector4d& q) {
+  detail::require_unit_quaternion("rotation_of", q);
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
 
@@ -41,8 +55,10 @@ inline Eigen::Vector4d quaternion_product(const Eigen::Vector4d& a, const Eigen:
 /// d phi / dt = Omega . L / l - (F(L) . dL/dt) / l^2: Cabrera's formula (eq:cab) in the gauge of the
 /// paper's area (NOTES.md). Precondition: L not on the body z axis.
 inline Eigen::Matrix3d somersault_gauge(const Eigen::Vector3d& L) {
+  detail::require_finite_vector("somersault_gauge", "L", L);
   const double rho = std::hypot(L.x(), L.y());
-  DIVECORE_REQUIRE(rho > 0, "somersault_gauge", "L lies on the body z axis, where the gauge is singular");
+  DIVECORE_REQUIRE(rho > 0, "somersault_gauge",
+                   "L = " + detail::format_vector(L) + " lies on the body z axis, where the gauge is singular");
   const double lambda = std::atan2(L.y(), L.x()), theta = std::atan2(L.z(), rho);
   const Eigen::Matrix3d rz = Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return rz * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()).toRotationMatrix() *
@@ -54,6 +70,7 @@ inline Eigen::Vector4d aligned_orientation(const Eigen::Vector3d& L) { return qu
 
 /// phi in (-pi, pi] with R(q) = R_y(phi) G(L). Precondition: R(q) L is along +e_y.
 inline double somersault_angle(const Eigen::Vector4d& q, const Eigen::Vector3d& L) {
+  detail::require_unit_quaternion("somersault_angle", q);
   const Eigen::Matrix3d m = rotation_of(q) * somersault_gauge(L).transpose();
   return std::atan2(m(0, 2), m(0, 0));
 }

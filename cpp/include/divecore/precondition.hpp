@@ -1,18 +1,42 @@
 /// @file precondition.hpp Checks of arguments: a violated precondition throws with a message naming the argument.
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace divecore::detail {
 
+/// The shortest decimal form of v that reads back as v (at most 17 significant digits).
 inline std::string format_value(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  std::string text;
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::ostringstream os;
+    os.precision(digits);
+    os << v;
+    text = os.str();
+    if (!std::isfinite(v) || std::strtod(text.c_str(), nullptr) == v) break;
+  }
+  return text;
+}
+
+/// "(x, y, z)" of a vector's entries, each as format_value.
+template <class Vector>
+std::string format_vector(const Vector& v) {
+  std::string out = "(";
+  for (Eigen::Index k = 0; k < v.size(); ++k) out += (k ? ", " : "") + format_value(v[k]);
+  return out + ")";
+}
+
+/// Throws std::invalid_argument unless every entry of v is finite ("fn: arg = (nan, 0, 0) is not finite").
+template <class Vector>
+void require_finite_vector(const char* fn, const char* arg, const Vector& v) {
+  for (Eigen::Index k = 0; k < v.size(); ++k) {
+    if (!std::isfinite(v[k])) throw std::invalid_argument(std::string(fn) + ": " + arg + " = " + format_vector(v) + " is not finite");
+  }
 }
 
 /// Throws std::invalid_argument unless v is finite ("fn: arg = nan is not finite").

@@ -4,11 +4,37 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "precondition.hpp"
 #include "rotation.hpp"
 
 namespace divecore {
+
+namespace detail {
+
+/// Throws std::invalid_argument unless `inertia` is finite and symmetric (to 1e-12 of its norm).
+inline void require_symmetric(const char* fn, const std::string& arg, const Eigen::Matrix3d& inertia) {
+  DIVECORE_REQUIRE(inertia.allFinite(), fn, arg + " has a non-finite entry " + format_vector(inertia.reshaped()));
+  DIVECORE_REQUIRE((inertia - inertia.transpose()).norm() <= 1e-12 * inertia.norm(), fn,
+                   arg + " is not symmetric: " + format_vector(inertia.reshaped()));
+}
+
+/// Throws std::domain_error unless principal moments (any order) are those of a rigid body:
+/// positive, and each at most the sum of the other two (the triangle inequality, to 1e-12).
+inline void require_physical_moments(const char* fn, const std::string& arg, const Eigen::Vector3d& moments) {
+  if (!(moments.minCoeff() > 0)) {
+    throw std::domain_error(std::string(fn) + ": " + arg + " is not positive definite (principal moments " +
+                            format_vector(moments) + ")");
+  }
+  if (!(2 * moments.maxCoeff() <= moments.sum() * (1 + 1e-12))) {
+    throw std::domain_error(std::string(fn) + ": " + arg + " has principal moments " + format_vector(moments) +
+                            " that violate the triangle inequality J_i <= J_j + J_k");
+  }
+}
+
+}  // namespace detail
 
 /// J = diag(J_x, J_y, J_z) = R_p^t I R_p with J_x >= J_y >= J_z and det R_p = +1 (eq:J).
 struct PrincipalAxes {
@@ -18,12 +44,14 @@ struct PrincipalAxes {
   bool about_x = false;      ///< true when R_p = R_x(angle)
 };
 
-/// Principal axes of a symmetric positive definite I. For the block-diagonal form eq:I3 with I_xx
+/// Principal axes of a tensor of inertia: symmetric positive definite, satisfying the triangle
+/// inequality (else std::invalid_argument / std::domain_error naming `arg`). For the block-diagonal form eq:I3 with I_xx
 /// the largest moment, R_p = R_x(p) with p = atan2(2 I_yz, I_yy - I_zz) / 2 (eq:p; equal to the
 /// paper's arctan form when I_yy > I_zz). Otherwise the eigenvectors, ordered by descending
 /// moment, with each column's sign chosen so that R_p is as close to the identity as possible.
-inline PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia) {
-  DIVECORE_REQUIRE(inertia.allFinite(), "principal_axes", "inertia must be finite");
+inline PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia, const char* fn = "principal_axes",
+                                    const char* arg = "inertia") {
+  detail::require_symmetric(fn, arg, inertia);
   PrincipalAxes out;
   if (inertia(0, 1) == 0 && inertia(0, 2) == 0 && inertia(1, 0) == 0 && inertia(2, 0) == 0) {
     const double p = 0.5 * std::atan2(2 * inertia(1, 2), inertia(1, 1) - inertia(2, 2));  // eq:p
@@ -35,6 +63,7 @@ inline PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia) {
       out.moments = Eigen::Vector3d(inertia(0, 0), jy, jz);
       out.angle = p;
       out.about_x = true;
+      detail::require_physical_moments(fn, arg, out.moments);
       return out;
     }
   }
@@ -51,6 +80,7 @@ inline PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia) {
     }
     out.rotation.col(weakest) *= -1;
   }
+  detail::require_physical_moments(fn, arg, out.moments);
   return out;
 }
 

@@ -1,10 +1,12 @@
 /// @file rigid_orbit.hpp The rigid body's exact solution (sec:eqsystem): energy, orbit L(t), period T and solid angle S.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "elliptic.hpp"
@@ -14,9 +16,17 @@
 
 namespace divecore {
 
-/// E = L . I^-1 L / 2 (eq:conserveE in the principal frame).
+/// E = L . I^-1 L / 2 (eq:conserveE in the principal frame). Precondition: I symmetric positive
+/// definite, L finite.
 inline double energy(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& momentum) {
-  return 0.5 * momentum.dot(inertia.ldlt().solve(momentum));
+  const char* fn = "energy";
+  detail::require_symmetric(fn, "inertia", inertia);
+  detail::require_finite_vector(fn, "L", momentum);
+  const Eigen::LLT<Eigen::Matrix3d> cholesky(inertia);
+  if (cholesky.info() != Eigen::Success) {
+    throw std::domain_error("energy: inertia is not positive definite (diagonal " + detail::format_vector(inertia.diagonal()) + ")");
+  }
+  return 0.5 * momentum.dot(cholesky.solve(momentum));
 }
 
 /// Where an orbit lies on the L-sphere, in the principal frame with J_x > J_y > J_z.
@@ -39,16 +49,14 @@ class RigidOrbit {
  public:
   RigidOrbit(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& initial) {
     const char* fn = "RigidOrbit";
-    DIVECORE_REQUIRE(inertia.allFinite() && initial.allFinite(), fn, "inertia and L must be finite");
-    const PrincipalAxes axes = principal_axes(inertia);
-    DIVECORE_REQUIRE(axes.moments[2] > 0, fn, "inertia must be positive definite");
-    DIVECORE_REQUIRE(axes.moments[0] > axes.moments[1] && axes.moments[1] > axes.moments[2], fn,
-                    "the principal moments must be distinct (J_x > J_y > J_z)");
+    detail::require_finite_vector(fn, "L", initial);
+    const PrincipalAxes axes = principal_axes(inertia, fn);
+    require_distinct(fn, axes.moments);
     rotation_ = axes.rotation;
     j_ = axes.moments;
     const Eigen::Vector3d L = rotation_.transpose() * initial;
     l_ = L.norm();
-    DIVECORE_REQUIRE(l_ > 0, fn, "L must be non-zero");
+    DIVECORE_REQUIRE(l_ > 0, fn, "L = (0, 0, 0): the momentum must be non-zero");
     const double jx = j_[0], jy = j_[1], jz = j_[2];
     const double x2 = L.x() * L.x(), y2 = L.y() * L.y(), z2 = L.z() * L.z();
     energy_ = 0.5 * (x2 / jx + y2 / jy + z2 / jz);
@@ -122,9 +130,9 @@ class RigidOrbit {
     detail::require_finite(fn, "l", momentum);
     detail::require_finite(fn, "c", phase_shift);
     detail::require_in(momentum > 0, fn, "l", momentum, "(0, inf)");
-    DIVECORE_REQUIRE(sense == 1 || sense == -1, fn, "s must be +1 or -1");
-    DIVECORE_REQUIRE(inertia.allFinite(), fn, "inertia must be finite");
-    const PrincipalAxes axes = principal_axes(inertia);
+    DIVECORE_REQUIRE(sense == 1 || sense == -1, fn, "s = " + std::to_string(sense) + " is not +1 or -1");
+    const PrincipalAxes axes = principal_axes(inertia, fn);
+    require_distinct(fn, axes.moments);
     const Eigen::Vector3d& j = axes.moments;
     const double l2 = momentum * momentum;
     const double lowest = l2 / (2 * j[0]), highest = l2 / (2 * j[2]);
@@ -145,11 +153,12 @@ class RigidOrbit {
     return orbit;
   }
 
-  /// L(t) in the body frame F_C.
+  /// L(t) in the body frame F_C; t finite (seconds, either sign).
   Eigen::Vector3d operator()(double t) const { return rotation_ * principal_momentum(t); }
 
   /// L(t) in the principal frame F_P.
   Eigen::Vector3d principal_momentum(double t) const {
+    detail::require_finite("RigidOrbit", "t", t);
     const double tau = frequency_ * t + phase0_;
     if (region_ == Region::separatrix) {
       if (resting_) return Eigen::Vector3d(0, sign_ * l_, 0);
@@ -209,6 +218,12 @@ class RigidOrbit {
   }
 
  private:
+  static void require_distinct(const char* fn, const Eigen::Vector3d& j) {
+    DIVECORE_REQUIRE(j[0] > j[1] && j[1] > j[2], fn,
+                     "the principal moments " + detail::format_vector(j) +
+                         " are not distinct (J_x > J_y > J_z): the axis of a symmetric body is not defined");
+  }
+
   /// u0 with sn(u0) = sn, cn(u0) = cn; 0 where the orbit is a point (0/0). The complement 1 - m is
   /// that of the stored m, so that u0 is consistent with ellipj(u, m).
   double phase(double sn, double cn) const {

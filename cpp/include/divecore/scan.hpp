@@ -68,7 +68,10 @@ class TabulatedMove {
     const auto record = [&](const ode::DenseSegment<ScanState>& s) { steps.emplace_back(s.t_begin(), s.step()); };
     const ode::Result<ScanState> r =
         ode::integrate(rhs, 0.0, calibration, move.duration(), scan_options(options, l_, 0.25), record);
-    DIVECORE_REQUIRE(r.status == ode::Status::success, "TabulatedMove", "the calibration run failed");
+    if (r.status != ode::Status::success) {
+      throw IntegrationError("scan: the calibration run of move '" + move.code() + "' failed (" + ode::to_string(r.status) +
+                             " at t = " + detail::format_value(r.t) + " of " + detail::format_value(move.duration()) + " s)");
+    }
     const auto node = [&](double t) {
       const ShapeState s = move.schedule()(t);
       const auto [inertia, shift] = body.inertia_and_momentum_shift(s.angle, s.rate);
@@ -169,13 +172,21 @@ inline ScanResult scan(const Body& body, const std::vector<Stage>& stages, const
                        std::atomic<std::size_t>* progress = nullptr) {
   const char* fn = "scan";
   DIVECORE_REQUIRE(!stages.empty(), fn, "there are no stages");
+  detail::require_continuous(fn, stages);
   DIVECORE_REQUIRE(axes.size() == 1 || axes.size() == 2, fn, "a scan has one or two axes");
   DIVECORE_REQUIRE(threads >= 0, fn, "threads = " + std::to_string(threads) + " is outside [1, inf) (0: all cores)");
-  DIVECORE_REQUIRE(L0.allFinite() && L0.norm() > 0, fn, "L0 must be finite and non-zero");
+  detail::require_finite_vector(fn, "L0", L0);
+  DIVECORE_REQUIRE(L0.norm() > 0, fn, "L0 = (0, 0, 0): the momentum must be non-zero");
+  for (std::size_t s = 0; s < stages.size(); ++s) {
+    if (body.admits(stages[s].start_shape()) && body.admits(stages[s].end_shape())) continue;
+    const std::string where = "stage " + std::to_string(s) + " ('" + stages[s].code() + "') ";
+    body.require_shape(stages[s].start_shape(), fn, (where + "start shape").c_str());
+    body.require_shape(stages[s].end_shape(), fn, (where + "end shape").c_str());
+  }
   int first_varied = static_cast<int>(stages.size());
   bool tabulate = true;
   for (const ScanAxis& axis : axes) {
-    DIVECORE_REQUIRE(!axis.values.empty(), fn, "a scan axis has no values");
+    DIVECORE_REQUIRE(!axis.values.empty(), fn, "a scan axis has no values (a scan has at least one point)");
     for (double v : axis.values) detail::require_finite(fn, "values", v);
     if (axis.parameter == ScanParameter::duration) {
       DIVECORE_REQUIRE(axis.stage >= 0 && axis.stage < static_cast<int>(stages.size()), fn,

@@ -65,7 +65,8 @@ class ShapeSchedule {
   /// From `from` to `to` in `duration` (> 0) with `profile`.
   static ShapeSchedule move(const Shape& from, const Shape& to, double duration, Profile profile = Profile::cubic) {
     check_duration("ShapeSchedule.move", duration, true);
-    DIVECORE_REQUIRE(from.size() == to.size(), "ShapeSchedule.move", "start and end shapes differ in dimension");
+    DIVECORE_REQUIRE(from.size() == to.size(), "ShapeSchedule.move",
+                     "start has " + std::to_string(from.size()) + " coordinates, end has " + std::to_string(to.size()));
     return ShapeSchedule(from, to, duration, profile);
   }
 
@@ -83,8 +84,14 @@ class ShapeSchedule {
   const Shape& start() const { return from_; }
   const Shape& end() const { return to_; }
 
-  /// The shape and its velocity at time t in [0, duration] (clamped outside).
+  /// The shape and its velocity at time t in [0, duration] (to rounding: 1e-9 of the duration;
+  /// clamped to the ends). Otherwise std::domain_error.
   ShapeState operator()(double t) const {
+    if (!(t >= -1e-9 * duration_ && t <= duration_ * (1 + 1e-9))) {
+      detail::require_finite("ShapeSchedule", "t", t);
+      throw std::domain_error("ShapeSchedule: t = " + detail::format_value(t) + " is outside [0, " +
+                              detail::format_value(duration_) + "] (the stage's duration)");
+    }
     if (!moving_) return {from_, Shape::Zero(from_.size())};
     const double s = std::min(std::max(t / duration_, 0.0), 1.0);
     const auto [f, df] = profile_value(profile_, s);
@@ -97,10 +104,8 @@ class ShapeSchedule {
  private:
   ShapeSchedule(const Shape& from, const Shape& to, double duration, Profile profile)
       : from_(from), to_(to), delta_(to - from), duration_(duration), profile_(profile), moving_(from != to) {
-    for (int k = 0; k < from.size(); ++k) {
-      detail::require_finite("ShapeSchedule", "shape", from[k]);
-      detail::require_finite("ShapeSchedule", "shape", to[k]);
-    }
+    detail::require_finite_vector("ShapeSchedule", "shape", from);
+    detail::require_finite_vector("ShapeSchedule", "shape", to);
   }
 
   static void check_duration(const char* fn, double duration, bool positive) {

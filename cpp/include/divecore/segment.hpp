@@ -2,7 +2,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <string>
+
+#include "precondition.hpp"
+#include "principal_axes.hpp"
 
 namespace divecore {
 
@@ -24,5 +28,26 @@ struct Segment {
   double direction = 1;                                 ///< +1 or -1: sense of the joint angle
   int coordinate = -1;                                  ///< the shape coordinate driving the joint
 };
+
+/// Throws std::invalid_argument / std::domain_error ("fn: segment 'arm': mass = -1 is outside
+/// (0, inf)") unless the segment's own data are those of a rigid body: mass positive and finite,
+/// inertia symmetric positive definite with the triangle inequality, joint vectors finite, axis
+/// non-zero, direction +-1. (Parents and coordinates are checked by the Body.)
+inline void check_segment(const Segment& s, const char* fn = "Segment") {
+  const std::string who = "segment '" + s.name + "'";
+  DIVECORE_REQUIRE(std::isfinite(s.mass) && s.mass > 0, fn,
+                   who + ": mass = " + detail::format_value(s.mass) + " is outside (0, inf)");
+  detail::require_symmetric(fn, who + ": inertia", s.inertia);
+  detail::require_physical_moments(fn, who + ": inertia",
+                                   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s.inertia, Eigen::EigenvaluesOnly).eigenvalues());
+  DIVECORE_REQUIRE(s.joint_on_parent.allFinite(), fn,
+                   who + ": joint_on_parent = " + detail::format_vector(s.joint_on_parent) + " is not finite");
+  DIVECORE_REQUIRE(s.joint_on_self.allFinite(), fn,
+                   who + ": joint_on_self = " + detail::format_vector(s.joint_on_self) + " is not finite");
+  DIVECORE_REQUIRE(s.axis.allFinite() && s.axis.norm() > 0, fn,
+                   who + ": axis = " + detail::format_vector(s.axis) + " is not a finite non-zero vector");
+  DIVECORE_REQUIRE(s.direction == 1 || s.direction == -1, fn,
+                   who + ": direction = " + detail::format_value(s.direction) + " is not +1 or -1");
+}
 
 }  // namespace divecore

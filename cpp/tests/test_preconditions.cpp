@@ -1,0 +1,203 @@
+// Every public entry point refuses bad input with std::invalid_argument or std::domain_error whose
+// message names the function, the argument, its value and the valid range (never a NaN, never a crash).
+#include <divecore/divecore.hpp>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "check.hpp"
+
+using divecore::Body;
+using divecore::Shape;
+using divecore::Stage;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using Eigen::Vector4d;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+
+Shape shape(double a, double b) {
+  Shape s(2);
+  s << a, b;
+  return s;
+}
+
+}  // namespace
+
+int main() {
+  // Elliptic functions: parameter m = k^2, characteristic n, arguments u and phi.
+  CHECK_THROWS_WITH(divecore::ellipk(1.0), std::domain_error, "ellipk", "m = 1", "[0, 1)");
+  CHECK_THROWS_WITH(divecore::ellipk(-0.5), std::domain_error, "m = -0.5", "[0, 1)");
+  CHECK_THROWS_WITH(divecore::ellipk(kNaN), std::invalid_argument, "m = nan", "not finite");
+  CHECK_THROWS_WITH(divecore::ellipe(1.5), std::domain_error, "ellipe", "m = 1.5", "[0, 1]");
+  CHECK_THROWS_WITH(divecore::ellippi(1.0, 0.5), std::domain_error, "ellippi", "n = 1", "(-inf, 1)");
+  CHECK_THROWS_WITH(divecore::ellippi(-kInf, 0.5), std::invalid_argument, "n = -inf", "not finite");
+  CHECK_THROWS_WITH(divecore::ellipf(kInf, 0.5), std::invalid_argument, "ellipf", "phi = inf");
+  CHECK_THROWS_WITH(divecore::ellipj(kNaN, 0.5), std::invalid_argument, "ellipj", "u = nan");
+  CHECK_THROWS_WITH(divecore::ellipj(0.3, 2.0), std::domain_error, "m = 2", "[0, 1]");
+
+  // The body: segments, ranges, shapes, rates.
+  const Body body = Body::frohlich();
+  divecore::Segment segment = body.segments()[1];
+  segment.mass = -1;
+  CHECK_THROWS_WITH(divecore::check_segment(segment), std::invalid_argument, "left_arm", "mass = -1", "(0, inf)");
+  segment = body.segments()[1];
+  segment.inertia(0, 1) = 0.1;
+  CHECK_THROWS_WITH(divecore::check_segment(segment), std::invalid_argument, "inertia", "not symmetric");
+  segment.inertia = -Matrix3d::Identity();
+  CHECK_THROWS_WITH(divecore::check_segment(segment), std::domain_error, "inertia", "not positive definite");
+  segment.inertia = Vector3d(1, 1, 3).asDiagonal();
+  CHECK_THROWS_WITH(divecore::check_segment(segment), std::domain_error, "triangle inequality");
+  segment = body.segments()[1];
+  segment.axis.setZero();
+  CHECK_THROWS_WITH(divecore::check_segment(segment), std::invalid_argument, "axis = (0, 0, 0)");
+  segment = body.segments()[1];
+  segment.direction = 0.5;
+  CHECK_THROWS_WITH(divecore::check_segment(segment), std::invalid_argument, "direction = 0.5", "+1 or -1");
+  segment = body.segments()[1];
+  segment.joint_on_parent.x() = kNaN;
+  CHECK_THROWS_WITH(divecore::check_segment(segment), std::invalid_argument, "joint_on_parent", "not finite");
+  {
+    std::vector<divecore::Segment> segments = body.segments();
+    segments[2].parent = 5;
+    CHECK_THROWS_WITH(Body(segments, body.coordinates()), std::invalid_argument, "right_arm", "parent = 5", "[0, 2)");
+    segments = body.segments();
+    segments[2].coordinate = 7;
+    CHECK_THROWS_WITH(Body(segments, body.coordinates()), std::invalid_argument, "coordinate = 7", "[0, 2)");
+    CHECK_THROWS_WITH(Body({}, {}), std::invalid_argument, "1 to 16 segments, got 0");
+    CHECK_THROWS_WITH(Body(body.segments(), body.coordinates(), {{0, pi}}), std::invalid_argument, "1 shape ranges for 2");
+    CHECK_THROWS_WITH(Body(body.segments(), body.coordinates(), {{0, pi}, {1, 1}}), std::invalid_argument, "alpha_r",
+                      "lower < upper");
+    const Body wide(body.segments(), body.coordinates(), {{-pi, pi}, {0, pi}});
+    CHECK(std::isfinite(wide.inertia(shape(-1, 0))(0, 0)));
+  }
+  CHECK_THROWS_WITH(body.inertia(shape(4, 0)), std::domain_error, "shape[0] (alpha_l) = 4", "[0, 3.141592653589793]");
+  CHECK_THROWS_WITH(body.inertia(shape(0, -0.1)), std::domain_error, "shape[1] (alpha_r) = -0.1");
+  CHECK_THROWS_WITH(body.inertia(shape(kNaN, 0)), std::invalid_argument, "shape[0] (alpha_l) = nan", "not finite");
+  CHECK(std::isfinite(body.inertia(shape(pi + 1e-13, 0))(0, 0)));  // rounding past pi is fine
+  CHECK_THROWS_WITH(body.momentum_shift(shape(0, 0), shape(kInf, 0)), std::invalid_argument, "rate = (inf, 0)");
+  CHECK_THROWS_WITH(divecore::tilt(body, shape(0, 0), shape(3.5, 0)), std::domain_error, "tilt", "end[0] (alpha_l) = 3.5");
+  CHECK_THROWS_WITH(divecore::arm_path("XU"), std::invalid_argument, "'XU'", "U, D, H, L");
+
+  // The closed forms of app:components.
+  const divecore::AbductionModel model(body);
+  CHECK_THROWS_WITH(model.inertia(4, 0), std::domain_error, "alpha_l = 4", "[0, 3.141592653589793]");
+  CHECK_THROWS_WITH(model.momentum_coefficients(0, kNaN), std::invalid_argument, "alpha_r = nan");
+  CHECK_THROWS_WITH(model.angular_velocity(0, -1, 0, 0, Vector3d(0, 1, 0)), std::domain_error, "alpha_r = -1");
+  {
+    std::vector<divecore::Segment> segments = body.segments();
+    segments[2].mass = 5;
+    CHECK_THROWS_WITH(divecore::AbductionModel(Body(segments, body.coordinates())), std::invalid_argument,
+                      "not of the paper's symmetric abduction form");
+  }
+
+  // Tensors of inertia and the rigid body.
+  CHECK_THROWS_WITH(divecore::principal_axes(Matrix3d::Constant(kNaN)), std::invalid_argument, "inertia", "non-finite");
+  CHECK_THROWS_WITH(divecore::principal_axes(Vector3d(-1, 1, 1).asDiagonal()), std::domain_error, "not positive definite");
+  CHECK_THROWS_WITH(divecore::principal_axes(Vector3d(1, 1, 5).asDiagonal()), std::domain_error, "(5, 1, 1)",
+                    "triangle inequality");
+  Matrix3d skew = Matrix3d::Identity();
+  skew(0, 1) = 0.5;
+  CHECK_THROWS_WITH(divecore::principal_axes(skew), std::invalid_argument, "not symmetric");
+  const Matrix3d inertia = body.inertia(shape(pi, pi));
+  CHECK_THROWS_WITH(divecore::energy(inertia, Vector3d(kNaN, 0, 0)), std::invalid_argument, "energy", "L = (nan, 0, 0)");
+  CHECK_THROWS_WITH(divecore::energy(-inertia, Vector3d(0, 1, 0)), std::domain_error, "not positive definite");
+  CHECK_THROWS_WITH(divecore::rotation_x(kInf), std::invalid_argument, "rotation_x", "angle = inf");
+  CHECK_THROWS_WITH(divecore::RigidOrbit(inertia, Vector3d::Zero()), std::invalid_argument, "non-zero");
+  CHECK_THROWS_WITH(divecore::RigidOrbit(inertia, Vector3d(0, kNaN, 0)), std::invalid_argument, "L = (0, nan, 0)");
+  CHECK_THROWS_WITH(divecore::RigidOrbit(Matrix3d::Identity(), Vector3d(0, 1, 0)), std::invalid_argument, "not distinct");
+  CHECK_THROWS_WITH(divecore::RigidOrbit::from_energy(inertia, 1e9, 100), std::domain_error, "energy = 1000000000",
+                    "[l^2/(2 J_x), l^2/(2 J_z)]");
+  CHECK_THROWS_WITH(divecore::RigidOrbit::from_energy(inertia, 300, 0), std::domain_error, "l = 0", "(0, inf)");
+  CHECK_THROWS_WITH(divecore::RigidOrbit::from_energy(inertia, 300, 100, 0, 2), std::invalid_argument, "s = 2");
+  CHECK_THROWS_WITH(divecore::period(inertia, kNaN, 100), std::invalid_argument, "energy = nan");
+  const divecore::RigidOrbit orbit(inertia, Vector3d(0, 100, 1));
+  CHECK_THROWS_WITH(orbit(kInf), std::invalid_argument, "RigidOrbit", "t = inf");
+
+  // Orientation.
+  CHECK_THROWS_WITH(divecore::rotation_of(Vector4d::Zero()), std::invalid_argument, "rotation_of", "|q| = 0");
+  CHECK_THROWS_WITH(divecore::rotation_of(Vector4d(kNaN, 0, 0, 0)), std::invalid_argument, "q = (nan, 0, 0, 0)");
+  CHECK_THROWS_WITH(divecore::somersault_angle(Vector4d(2, 0, 0, 0), Vector3d(0, 1, 0)), std::invalid_argument, "|q| = 2");
+  CHECK_THROWS_WITH(divecore::aligned_orientation(Vector3d(0, 0, 1)), std::invalid_argument, "L = (0, 0, 1)", "z axis");
+  CHECK_THROWS_WITH(divecore::aligned_orientation(Vector3d(kNaN, 1, 0)), std::invalid_argument, "not finite");
+
+  // Stages and schedules.
+  CHECK_THROWS_WITH(Stage::rest("UU", -1), std::domain_error, "duration = -1", "[0, inf)");
+  CHECK_THROWS_WITH(Stage::rest("UU", kInf), std::invalid_argument, "duration = inf");
+  CHECK_THROWS_WITH(Stage::move("HL", 0), std::domain_error, "duration = 0", "(0, inf)");
+  CHECK_THROWS_WITH(Stage::rest("HL", 1), std::invalid_argument, "'HL' is a moving arm code");
+  CHECK_THROWS_WITH(Stage::kick("UU"), std::invalid_argument, "'UU' is a rest arm code");
+  CHECK_THROWS_WITH(divecore::profile_from_name("spline"), std::invalid_argument, "'spline'", "cubic, quintic, linear");
+  CHECK_THROWS_WITH(Stage::rest_at(shape(kNaN, 0), 1), std::invalid_argument, "shape = (nan, 0)");
+  CHECK_THROWS_WITH(Stage::move_between(shape(0, 0), Shape::Zero(3), 1), std::invalid_argument, "start has 2", "end has 3");
+  const Stage hl = Stage::move("HL", 0.2);
+  CHECK_THROWS_WITH(hl.schedule()(0.5), std::domain_error, "t = 0.5", "[0, 0.2");
+  CHECK_THROWS_WITH(hl.schedule()(kNaN), std::invalid_argument, "t = nan");
+  CHECK(hl.schedule()(0.2 * (1 + 1e-12)).angle.allFinite());  // rounding past the end is fine
+
+  // Runs.
+  const Vector3d L0(0, 100, 0);
+  const Vector4d q0(1, 0, 0, 0);
+  CHECK_THROWS_WITH(divecore::run_stage(body, Stage::rest_at(shape(4, 0), 1), L0, q0), std::domain_error, "run_stage",
+                    "stage 'rest' start shape[0] (alpha_l) = 4");
+  CHECK_THROWS_WITH(divecore::run_stage(body, Stage::rest_at(Shape::Zero(3), 1), L0, q0), std::invalid_argument,
+                    "has 3 coordinates, the body has 2");
+  CHECK_THROWS_WITH(divecore::run_stage(body, hl, Vector3d::Zero(), q0), std::invalid_argument, "non-zero");
+  CHECK_THROWS_WITH(divecore::run_stage(body, hl, L0, Vector4d::Zero()), std::invalid_argument, "unit quaternion");
+  divecore::RunOptions options;
+  options.rtol = 0;
+  CHECK_THROWS_WITH(divecore::run_stage(body, hl, L0, q0, options), std::domain_error, "rtol = 0", "(0, inf)");
+  options = {};
+  options.atol = kNaN;
+  CHECK_THROWS_WITH(divecore::run_stage(body, hl, L0, q0, options), std::invalid_argument, "atol = nan");
+  options = {};
+  options.max_steps = 3;
+  CHECK_THROWS_WITH(divecore::run_stage(body, hl, L0, q0, options), divecore::IntegrationError, "stage 'HL'",
+                    "too_many_steps", "max_steps = 3");
+  CHECK_THROWS_WITH(divecore::run_sequence(body, {Stage::rest("UU", 1), Stage::rest("DD", 1)}, L0, q0), std::invalid_argument,
+                    "stage 1 ('DD') starts in shape (0, 0) but stage 0 ('UU') ends in (3.141592653589793, 3.141592653589793)");
+  CHECK_THROWS_WITH(divecore::sample_sequence(body, {hl}, L0, q0, {0.1, 0.05}), std::invalid_argument,
+                    "times[1] = 0.05 is before times[0] = 0.1");
+  CHECK_THROWS_WITH(divecore::sample_sequence(body, {hl}, L0, q0, {-1}), std::domain_error, "times = -1");
+  CHECK_THROWS_WITH(divecore::sample_sequence(body, {hl}, L0, q0, {0.5}), std::invalid_argument, "past the end");
+
+  // Constructions and scans.
+  divecore::DiveRequest request;
+  request.twists = 0;
+  CHECK_THROWS_WITH(divecore::build_nine_stage(body, request), std::invalid_argument, "twists = 0", "[1, inf)");
+  request = {};
+  request.shape_time = kNaN;
+  CHECK_THROWS_WITH(divecore::build_five_stage(body, request), std::invalid_argument, "shape_time = nan");
+  request = {};
+  request.scan_points = 2;
+  CHECK_THROWS_WITH(divecore::build_nine_stage(body, request), std::invalid_argument, "scan_points = 2", "[8, inf)");
+  CHECK_THROWS_WITH(divecore::kick_timing_energies(body, L0, hl, {0.1}, hl, {}), std::invalid_argument, "rest = 'HL'");
+  CHECK_THROWS_WITH(divecore::kick_timing_energies(body, L0, Stage::rest("DU", 1), {-0.1}, hl, {}), std::domain_error,
+                    "tau = -0.1");
+  CHECK_THROWS_WITH(divecore::kick_timing_energies(body, L0, Stage::rest("UD", 1), {0.1}, hl, {}), std::invalid_argument,
+                    "insert a move or a kick");
+  const std::vector<Stage> stages{Stage::rest("DU", 0.1), hl};
+  divecore::ScanAxis axis{divecore::ScanParameter::duration, 0, {0.1, 0.2}, {}};
+  CHECK_THROWS_WITH(divecore::scan(body, {}, L0, {axis}), std::invalid_argument, "no stages");
+  CHECK_THROWS_WITH(divecore::scan(body, {Stage::rest("UD", 0.1), Stage::move("LU", 0.2)}, L0, {axis}), std::invalid_argument,
+                    "insert a move or a kick");
+  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {axis}, {}, -1), std::invalid_argument, "threads = -1");
+  CHECK_THROWS_WITH(divecore::scan(body, stages, Vector3d(kInf, 0, 0), {axis}), std::invalid_argument, "L0 = (inf, 0, 0)");
+  CHECK_THROWS_WITH(divecore::scan(body, {Stage::rest_at(shape(0, 5), 1)}, L0, {axis}), std::domain_error,
+                    "stage 0 ('rest') start shape[1] (alpha_r) = 5");
+  divecore::ScanAxis empty = axis;
+  empty.values.clear();
+  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {empty}), std::invalid_argument, "no values");
+  divecore::ScanAxis far = axis;
+  far.stage = 9;
+  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {far}), std::invalid_argument, "stage index 9", "[0, 2)");
+  divecore::ScanAxis negative = axis;
+  negative.values = {-0.5};
+  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {negative}), std::domain_error, "duration = -0.5");
+  return divecore::test::report("test_preconditions");
+}
