@@ -8,6 +8,8 @@
 
 #include <divecore/divecore.hpp>
 
+#include <algorithm>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,25 +36,45 @@ struct Broadcast {
   }
 };
 
-inline Broadcast broadcast(const std::vector<py::object>& args) {
+/// An argument of a vectorised function and its name, for error messages.
+struct Named {
+  std::string name;
+  py::object value;
+};
+
+/// The arguments of `fn` as float64 arrays broadcast against each other. Numbers or arrays of
+/// real numbers only: None, text, complex and other objects are a TypeError (numpy would turn None
+/// into NaN and parse strings); shapes that do not broadcast are a ValueError naming the arguments.
+inline Broadcast broadcast(const char* fn, const std::vector<Named>& args) {
   py::module_ np = py::module_::import("numpy");
   py::list converted;
-  for (const auto& a : args) {
-    // Numbers or arrays of numbers only: None, text and other objects are a TypeError (numpy would
-    // turn None into NaN and parse strings).
-    const auto wrong = [&] {
-      return py::type_error("expected a number or an array of numbers, got " +
+  std::string shapes;
+  for (const auto& [name, a] : args) {
+    const auto wrong = [&, &name = name, &a = a] {
+      return py::type_error(std::string(fn) + ": " + name + " must be a real number or an array of real numbers, got " +
                             std::string(py::str(py::type::of(a).attr("__name__"))));
     };
     if (a.is_none() || py::isinstance<py::str>(a) || py::isinstance<py::bytes>(a)) throw wrong();
+    py::object array;
     try {
-      converted.append(np.attr("asarray")(a, "dtype"_a = "float64"));
+      array = np.attr("asarray")(a);
+      const std::string kind = py::str(array.attr("dtype").attr("kind"));
+      if (kind != "f" && kind != "i" && kind != "u" && kind != "b") throw wrong();
+      array = np.attr("asarray")(array, "dtype"_a = "float64");
     } catch (py::error_already_set& e) {
       if (e.matches(PyExc_ValueError) || e.matches(PyExc_TypeError)) throw wrong();
       throw;
     }
+    shapes += (shapes.empty() ? "" : ", ") + name + " " + std::string(py::str(array.attr("shape")));
+    converted.append(array);
   }
-  py::tuple together = np.attr("broadcast_arrays")(*converted);
+  py::tuple together;
+  try {
+    together = np.attr("broadcast_arrays")(*converted);
+  } catch (py::error_already_set& e) {
+    if (!e.matches(PyExc_ValueError)) throw;
+    throw py::value_error(std::string(fn) + ": the shapes of the arguments do not broadcast: " + shapes);
+  }
   Broadcast b;
   for (auto item : together) b.arrays.push_back(Array::ensure(item));
   const Array& first = b.arrays.front();
@@ -82,11 +104,11 @@ py::object elementwise(F f, const Broadcast& b, std::index_sequence<K...>) {
   return scalar_or_array(out);
 }
 
-/// f applied elementwise over broadcast arguments: a numpy float64 array of their shape (a numpy
-/// scalar for scalars), the loop without the GIL.
-template <class F, class... Args>
-py::object elementwise(F f, const Args&... args) {
-  return elementwise(f, broadcast({py::object(args)...}), std::index_sequence_for<Args...>{});
+/// f applied elementwise over the N broadcast arguments of `fn`: a numpy float64 array of their
+/// shape (a numpy scalar for scalars), the loop without the GIL.
+template <std::size_t N, class F>
+py::object elementwise(const char* fn, F f, const std::vector<Named>& args) {
+  return elementwise(f, broadcast(fn, args), std::make_index_sequence<N>{});
 }
 
 inline divecore::Shape shape_at(const Broadcast& b, std::size_t first, int dims, py::ssize_t i) {
@@ -95,9 +117,17 @@ inline divecore::Shape shape_at(const Broadcast& b, std::size_t first, int dims,
   return s;
 }
 
-inline std::vector<py::object> as_objects(const py::args& args) {
-  std::vector<py::object> v;
-  for (auto a : args) v.push_back(py::reinterpret_borrow<py::object>(a));
+/// The shape arguments of a Body method, named after the body's coordinates (rates as d<name>).
+inline std::vector<Named> shape_arguments(const divecore::Body& body, const py::args& args) {
+  std::vector<Named> v;
+  const auto& names = body.coordinates();
+  std::size_t k = 0;
+  for (auto a : args) {
+    const std::size_t c = k % std::max<std::size_t>(1, names.size());
+    const std::string name = c < names.size() ? names[c] : "arg" + std::to_string(k);
+    v.push_back({k < names.size() ? name : "d" + name, py::reinterpret_borrow<py::object>(a)});
+    ++k;
+  }
   return v;
 }
 

@@ -4,6 +4,18 @@
 
 using namespace divecore_bindings;
 
+namespace {
+
+std::vector<divecore::ShapeRange> to_ranges(const std::optional<std::vector<std::pair<double, double>>>& ranges) {
+  std::vector<divecore::ShapeRange> out;
+  if (ranges) {
+    for (const auto& [lower, upper] : *ranges) out.push_back({lower, upper});
+  }
+  return out;
+}
+
+}  // namespace
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "divecore's compiled core: body model, elliptic functions, the rigid body's exact solution, dynamics";
   m.attr("__version__") = divecore::version();
@@ -12,19 +24,19 @@ PYBIND11_MODULE(_core, m) {
 
   // --- elliptic functions -------------------------------------------------------------------
   m.def("ellipk", [](py::object mm) {
-    return elementwise([](double m) { return divecore::ellipk(m); }, mm);
+    return elementwise<1>("ellipk", [](double m) { return divecore::ellipk(m); }, {{"m", mm}});
   }, "m"_a, "Complete elliptic integral of the first kind K(m), parameter m = k^2 in [0, 1).");
   m.def("ellipe", [](py::object mm) {
-    return elementwise([](double m) { return divecore::ellipe(m); }, mm);
+    return elementwise<1>("ellipe", [](double m) { return divecore::ellipe(m); }, {{"m", mm}});
   }, "m"_a, "Complete elliptic integral of the second kind E(m), parameter m = k^2 in [0, 1].");
   m.def("ellippi", [](py::object n, py::object mm) {
-    return elementwise([](double n, double m) { return divecore::ellippi(n, m); }, n, mm);
+    return elementwise<2>("ellippi", [](double n, double m) { return divecore::ellippi(n, m); }, {{"n", n}, {"m", mm}});
   }, "n"_a, "m"_a, "Complete elliptic integral of the third kind Pi(n, m), n < 1, m in [0, 1).");
   m.def("ellipf", [](py::object phi, py::object mm) {
-    return elementwise([](double phi, double m) { return divecore::ellipf(phi, m); }, phi, mm);
+    return elementwise<2>("ellipf", [](double phi, double m) { return divecore::ellipf(phi, m); }, {{"phi", phi}, {"m", mm}});
   }, "phi"_a, "m"_a, "Incomplete elliptic integral of the first kind F(phi | m), m in [0, 1).");
   m.def("ellipj", [](py::object u, py::object mm) {
-    const Broadcast b = broadcast({u, mm});
+    const Broadcast b = broadcast("ellipj", {{"u", u}, {"m", mm}});
     Array sn = b.output(), cn = b.output(), dn = b.output(), ph = b.output();
     double *s = sn.mutable_data(), *c = cn.mutable_data(), *d = dn.mutable_data(), *p = ph.mutable_data();
     each(b.size, [&](py::ssize_t i) {
@@ -42,8 +54,10 @@ PYBIND11_MODULE(_core, m) {
       .def(py::init([](std::string name, double mass, const Eigen::Matrix3d& inertia, int parent,
                        const Eigen::Vector3d& joint_on_parent, const Eigen::Vector3d& joint_on_self,
                        const Eigen::Vector3d& axis, double direction, int coordinate) {
-             return divecore::Segment{std::move(name), mass, inertia, parent, joint_on_parent,
-                                      joint_on_self, axis, direction, coordinate};
+             divecore::Segment s{std::move(name), mass, inertia, parent, joint_on_parent,
+                                 joint_on_self, axis, direction, coordinate};
+             divecore::check_segment(s);
+             return s;
            }),
            "name"_a, "mass"_a, "inertia"_a, "parent"_a = -1, "joint_on_parent"_a = Eigen::Vector3d::Zero(),
            "joint_on_self"_a = Eigen::Vector3d::Zero(), "axis"_a = Eigen::Vector3d::UnitX(), "direction"_a = 1.0,
@@ -72,7 +86,18 @@ PYBIND11_MODULE(_core, m) {
           }));
 
   py::class_<divecore::Body>(m, "Body", "The athlete as a tree of rigid segments (sec:model).")
-      .def(py::init<std::vector<divecore::Segment>, std::vector<std::string>>(), "segments"_a, "coordinates"_a)
+      .def(py::init([](std::vector<divecore::Segment> segments, std::vector<std::string> coordinates,
+                       const std::optional<std::vector<std::pair<double, double>>>& ranges) {
+             return divecore::Body(std::move(segments), std::move(coordinates), to_ranges(ranges));
+           }),
+           "segments"_a, "coordinates"_a, "ranges"_a = py::none(),
+           "A body from its segments (parents first) and shape coordinate names; ranges: one (lower, upper) per "
+           "coordinate in radians, default (0, pi) each.")
+      .def_property_readonly("ranges", [](const divecore::Body& b) {
+        std::vector<std::pair<double, double>> out;
+        for (const auto& r : b.ranges()) out.emplace_back(r.lower, r.upper);
+        return out;
+      }, "The (lower, upper) range of each shape coordinate, radians.")
       .def_static("frohlich", &divecore::Body::frohlich,
                   "The paper's three-segment model of Frohlich's athlete (app:modelparameters).")
       .def_property_readonly("segments", &divecore::Body::segments)
@@ -81,7 +106,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("shape_dimension", &divecore::Body::shape_dimension)
       .def("inertia", [](const divecore::Body& body, py::args args) {
         require_arity(body, args.size(), 1, "inertia");
-        const Broadcast b = broadcast(as_objects(args));
+        const Broadcast b = broadcast("inertia", shape_arguments(body, args));
         Array out = b.output({3, 3});
         double* o = out.mutable_data();
         const int dims = body.shape_dimension();
@@ -93,7 +118,7 @@ PYBIND11_MODULE(_core, m) {
          "returns (..., 3, 3).")
       .def("momentum_shift", [](const divecore::Body& body, py::args args) {
         require_arity(body, args.size(), 2, "momentum_shift");
-        const Broadcast b = broadcast(as_objects(args));
+        const Broadcast b = broadcast("momentum_shift", shape_arguments(body, args));
         Array out = b.output({3});
         double* o = out.mutable_data();
         const int dims = body.shape_dimension();
@@ -105,7 +130,7 @@ PYBIND11_MODULE(_core, m) {
          "dalpha_r); returns (..., 3).")
       .def("centres", [](const divecore::Body& body, py::args args) {
         require_arity(body, args.size(), 1, "centres");
-        const Broadcast b = broadcast(as_objects(args));
+        const Broadcast b = broadcast("centres", shape_arguments(body, args));
         const py::ssize_t segments = static_cast<py::ssize_t>(body.segments().size());
         Array out = b.output({segments, 3});
         double* o = out.mutable_data();
@@ -118,7 +143,7 @@ PYBIND11_MODULE(_core, m) {
       }, "Centre-of-mass vectors C_i of every segment (eq:Cb); returns (..., segments, 3).")
       .def("principal", [](const divecore::Body& body, py::args args) {
         require_arity(body, args.size(), 1, "principal");
-        const Broadcast b = broadcast(as_objects(args));
+        const Broadcast b = broadcast("principal", shape_arguments(body, args));
         Array angle = b.output(), moments = b.output({3});
         double *a = angle.mutable_data(), *j = moments.mutable_data();
         const int dims = body.shape_dimension();
@@ -143,15 +168,20 @@ PYBIND11_MODULE(_core, m) {
       .def("__repr__", [](const divecore::Body& b) {
         return "Body(" + std::to_string(b.segments().size()) + " segments, mass=" + divecore::detail::format_value(b.mass()) + ")";
       })
-      .def(py::pickle([](const divecore::Body& b) { return py::make_tuple(b.segments(), b.coordinates()); },
+      .def(py::pickle([](const divecore::Body& b) {
+                        std::vector<std::pair<double, double>> ranges;
+                        for (const auto& r : b.ranges()) ranges.emplace_back(r.lower, r.upper);
+                        return py::make_tuple(b.segments(), b.coordinates(), ranges);
+                      },
                       [](const py::tuple& t) {
                         return divecore::Body(t[0].cast<std::vector<divecore::Segment>>(),
-                                              t[1].cast<std::vector<std::string>>());
+                                              t[1].cast<std::vector<std::string>>(),
+                                              to_ranges(t[2].cast<std::vector<std::pair<double, double>>>()));
                       }));
 
   m.def("abduction_inertia", [](const divecore::Body& body, py::object left, py::object right) {
     const divecore::AbductionModel model(body);
-    const Broadcast b = broadcast({left, right});
+    const Broadcast b = broadcast("abduction_inertia", {{"alpha_l", left}, {"alpha_r", right}});
     Array out = b.output({3, 3});
     double* o = out.mutable_data();
     each(b.size, [&](py::ssize_t i) {
@@ -161,7 +191,7 @@ PYBIND11_MODULE(_core, m) {
   }, "body"_a, "alpha_l"_a, "alpha_r"_a, "I from the closed forms of app:components.");
   m.def("abduction_momentum_coefficients", [](const divecore::Body& body, py::object left, py::object right) {
     const divecore::AbductionModel model(body);
-    const Broadcast b = broadcast({left, right});
+    const Broadcast b = broadcast("abduction_momentum_coefficients", {{"alpha_l", left}, {"alpha_r", right}});
     Array out = b.output({2});
     double* o = out.mutable_data();
     each(b.size, [&](py::ssize_t i) { Eigen::Map<Eigen::Vector2d>(o + 2 * i) = model.momentum_coefficients(b.data(0)[i], b.data(1)[i]); });
@@ -178,10 +208,14 @@ PYBIND11_MODULE(_core, m) {
   m.def("energy", [](const Eigen::Matrix3d& inertia, const Eigen::Vector3d& L) { return divecore::energy(inertia, L); },
         "inertia"_a, "L"_a, "E = L . I^-1 L / 2 (eq:conserveE).");
   m.def("period", [](const Eigen::Matrix3d& inertia, py::object e, py::object l) {
-    return elementwise([&inertia](double energy, double momentum) { return divecore::period(inertia, energy, momentum); }, e, l);
+    divecore::principal_axes(inertia, "period");  // a tensor of inertia, checked once
+    return elementwise<2>("period", [&inertia](double energy, double momentum) { return divecore::period(inertia, energy, momentum); },
+                          {{"energy", e}, {"l", l}});
   }, "inertia"_a, "energy"_a, "l"_a, "T(E, I) of eq:T for momentum l; energy and l broadcast.");
   m.def("solid_angle", [](const Eigen::Matrix3d& inertia, py::object e, py::object l) {
-    return elementwise([&inertia](double energy, double momentum) { return divecore::solid_angle(inertia, energy, momentum); }, e, l);
+    divecore::principal_axes(inertia, "solid_angle");
+    return elementwise<2>("solid_angle", [&inertia](double energy, double momentum) { return divecore::solid_angle(inertia, energy, momentum); },
+                          {{"energy", e}, {"l", l}});
   }, "inertia"_a, "energy"_a, "l"_a, "S(E / l^2, I) of eq:S for momentum l; energy and l broadcast.");
   py::class_<divecore::RigidOrbit>(m, "RigidOrbit",
                                    "The rigid body's orbit through L0 at t = 0, exact in Jacobi elliptic functions "
@@ -191,7 +225,7 @@ PYBIND11_MODULE(_core, m) {
                   "s"_a = 1,
                   "The orbit R_p L(t; E, I, c) of eq:Lorbit by energy E, momentum l, phase shift c and sense s.")
       .def("__call__", [](const divecore::RigidOrbit& orbit, py::object t) {
-        const Broadcast b = broadcast({t});
+        const Broadcast b = broadcast("RigidOrbit", {{"t", t}});
         Array out = b.output({3});
         double* o = out.mutable_data();
         each(b.size, [&](py::ssize_t i) { Eigen::Map<Eigen::Vector3d>(o + 3 * i) = orbit(b.data(0)[i]); });

@@ -63,7 +63,7 @@ void bind_dynamics(py::module_& m) {
       .def("with_duration", &divecore::Stage::with_duration, "duration"_a)
       .def("reversed", &divecore::Stage::reversed, "The stage run backwards in time.")
       .def("shape", [](const divecore::Stage& s, py::object t) {
-        const Broadcast b = broadcast({t});
+        const Broadcast b = broadcast("Stage.shape", {{"t", t}});
         const py::ssize_t dims = s.start_shape().size();
         Array angle = b.output({dims}), rate = b.output({dims});
         double *a = angle.mutable_data(), *r = rate.mutable_data();
@@ -175,6 +175,7 @@ void bind_dynamics(py::module_& m) {
   });
 
   py::register_exception<divecore::DiveImpossible>(m, "DiveImpossible", PyExc_ValueError);
+  py::register_exception<divecore::IntegrationError>(m, "IntegrationError", PyExc_RuntimeError);
   py::class_<divecore::Dive>(m, "Dive", "A constructed 9-stage dive with realistic moves (sec:513XD).")
       .def_readonly("stages", &divecore::Dive::stages)
       .def_readonly("summary", &divecore::Dive::summary)
