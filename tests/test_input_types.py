@@ -10,7 +10,7 @@ import divecore
 def test_elliptic_functions_take_numbers_only(bad):
     for call in (lambda: divecore.ellipk(bad), lambda: divecore.ellipe(bad), lambda: divecore.ellippi(bad, 0.5),
                  lambda: divecore.ellipj(bad, 0.5), lambda: divecore.ellipf(0.3, bad)):
-        with pytest.raises(TypeError, match="expected a number or an array of numbers"):
+        with pytest.raises(TypeError, match="must be a real number or an array of real numbers"):
             call()
 
 

@@ -60,7 +60,9 @@ def test_pi_against_mpmath(n, m):
     assert abs(divecore.ellippi(n, m) / float(mpmath.ellippi(n, m)) - 1) < 1e-14
 
 
-inertias = st.tuples(st.floats(2.5, 4), st.floats(1.6, 2.4), st.floats(0.3, 1.5))
+# Distinct principal moments of a rigid body: J_z < J_y < J_x < J_y + J_z (the triangle inequality).
+inertias = st.tuples(st.floats(0.3, 1.5), st.floats(0.1, 1.5), st.floats(0.05, 0.95)).map(
+    lambda t: (t[0] + t[1] + t[2] * t[0], t[0] + t[1], t[0]))
 directions = st.tuples(st.floats(-1, 1), st.floats(-1, 1), st.floats(-1, 1)).filter(lambda v: np.linalg.norm(v) > 0.1)
 
 

@@ -2,6 +2,7 @@
 
 from ._core import (
     Body,
+    IntegrationError,
     RigidOrbit,
     Segment,
     SequenceSummary,
@@ -55,6 +56,7 @@ __all__ = [
     "DiveImpossible",
     "DiveResult",
     "FinaCode",
+    "IntegrationError",
     "ModelSummary",
     "RigidOrbit",
     "ScanResult",

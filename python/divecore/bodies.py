@@ -559,6 +559,7 @@ BODY_FORMAT_VERSION = 1
 #: accepted units and their factor to SI; anything else is rejected with a ValueError
 MASS_UNITS = {"kg": 1.0, "g": 1e-3}
 LENGTH_UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
+ANGLE_UNITS = {"rad": 1.0, "deg": math.pi / 180}
 INERTIA_UNITS = {"kg m^2": 1.0, "kg cm^2": 1e-4, "g cm^2": 1e-7, "kg mm^2": 1e-6, "g mm^2": 1e-9}
 _INERTIA_ALIASES = {"kg m2": "kg m^2", "kg*m^2": "kg m^2", "kg.m^2": "kg m^2", "kg·m²": "kg m^2", "kg m²": "kg m^2"}
 
@@ -591,10 +592,16 @@ BODY_SCHEMA: dict[str, Any] = {
                 "mass": {"enum": sorted(MASS_UNITS)},
                 "length": {"enum": sorted(LENGTH_UNITS)},
                 "inertia": {"enum": sorted(INERTIA_UNITS) + sorted(_INERTIA_ALIASES)},
+                "angle": {"enum": sorted(ANGLE_UNITS), "description": "of ranges; default rad"},
             },
             "additionalProperties": False,
         },
         "coordinates": {"type": "array", "items": {"type": "string", "minLength": 1}, "uniqueItems": True},
+        "ranges": {
+            "type": "object",
+            "description": "[lower, upper] of a coordinate (units.angle); a coordinate not listed has [0, pi]",
+            "additionalProperties": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
+        },
         "segments": {
             "type": "array",
             "minItems": 1,
@@ -669,6 +676,23 @@ def _inertia(field: str, v: Any) -> np.ndarray:
     return a
 
 
+def _ranges(ranges: Any, coords: list[str], factor: float) -> dict[str, list[float]]:
+    if not isinstance(ranges, Mapping):
+        raise ValueError(f"ranges: must be a mapping of coordinate name to [lower, upper], got {ranges!r}")
+    out = {}
+    for name, r in ranges.items():
+        if name not in coords:
+            raise ValueError(f"ranges: unknown coordinate {name!r}; known: {list(coords)}")
+        field = f"ranges.{name}"
+        if not isinstance(r, (list, tuple)) or len(r) != 2:
+            raise ValueError(f"{field}: must be [lower, upper], got {r!r}")
+        lower, upper = (_number(field, v) * factor for v in r)
+        if not lower < upper:
+            raise ValueError(f"{field}: lower = {r[0]!r} must be below upper = {r[1]!r}")
+        out[name] = [lower, upper]
+    return out
+
+
 def _unit(field: str, table: Mapping[str, float], value: Any, aliases: Mapping[str, str] | None = None) -> float:
     if not isinstance(value, str):
         raise ValueError(f"{field}: must be a string unit, one of {sorted(table)}, got {value!r}")
@@ -708,9 +732,10 @@ def validate_body_dict(d: Any) -> dict[str, Any]:
     for key in ("mass", "length", "inertia"):
         if key not in units:
             raise ValueError(f"units: missing required field 'units.{key}'")
-    extra = set(units) - {"mass", "length", "inertia"}
+    extra = set(units) - {"mass", "length", "inertia", "angle"}
     if extra:
         raise ValueError(f"units: unknown field(s) {sorted(extra)}")
+    fa = _unit("units.angle", ANGLE_UNITS, units.get("angle", "rad"))
     fm = _unit("units.mass", MASS_UNITS, units["mass"])
     fl = _unit("units.length", LENGTH_UNITS, units["length"])
     fi = _unit("units.inertia", INERTIA_UNITS, units["inertia"], _INERTIA_ALIASES)
@@ -796,6 +821,8 @@ def validate_body_dict(d: Any) -> dict[str, Any]:
     out = {"format": BODY_FORMAT, "version": BODY_FORMAT_VERSION,
            "units": {"mass": "kg", "length": "m", "inertia": "kg m^2"},
            "coordinates": list(coords), "segments": out_segs}
+    if "ranges" in d:
+        out["ranges"] = _ranges(d["ranges"], coords, fa)
     for key in ("name", "description"):
         if key in d:
             if not isinstance(d[key], str):
@@ -836,8 +863,10 @@ def body_from_dict(d: Mapping[str, Any]) -> Body:
                 coordinate=-1 if s["coordinate"] is None else coords.index(s["coordinate"]),
             )
         )
+    default = (0.0, math.pi)
+    ranges = [tuple(n.get("ranges", {}).get(c, default)) for c in coords]
     try:
-        return Body(segs, list(coords))
+        return Body(segs, list(coords), ranges)
     except ValueError as e:  # the core's own checks, e.g. a joint it cannot build
         raise ValueError(f"body: {e}") from None
 
@@ -867,6 +896,9 @@ def body_to_dict(body: Body, *, name: str | None = None) -> dict[str, Any]:
     if name is not None:
         d["name"] = name
     d.update(units={"mass": "kg", "length": "m", "inertia": "kg m^2"}, coordinates=coords, segments=out_segs)
+    ranges = {c: [float(lo), float(hi)] for c, (lo, hi) in zip(coords, body.ranges) if (lo, hi) != (0.0, math.pi)}
+    if ranges:
+        d["ranges"] = ranges
     return d
 
 

@@ -7,7 +7,7 @@ import math
 import numbers
 from typing import Any
 
-from . import _core
+from . import _checks, _core
 from ._core import Body, DiveImpossible
 from .bodies import resolve_body
 from .tables import Column, Table
@@ -209,13 +209,13 @@ def build_dive(
     """
     if mechanism not in ("auto", "nine-stage", "five-stage"):
         raise ValueError(f"mechanism = {mechanism!r} is not one of auto, nine-stage, five-stage")
-    if isinstance(twists, bool) or not isinstance(twists, numbers.Real):
-        raise TypeError(f"twists must be a whole number, got {type(twists).__name__}")
-    if not float(twists).is_integer():
+    if isinstance(twists, numbers.Real) and not isinstance(twists, bool) and not float(twists).is_integer():
         raise ValueError(f"twists = {twists} must be a whole number (the dive returns to pure somersault)")
-    twists = int(twists)
+    twists = _checks.whole("twists", twists, 1)
     body = resolve_body(body)
-    arguments = (body, float(somersaults), int(twists), float(l), float(shape_time), profile, rtol, atol, scan_points)
+    arguments = (body, _checks.real("somersaults", somersaults), twists, _checks.real("l", l),
+                 _checks.real("shape_time", shape_time), _checks.text("profile", profile), _checks.real("rtol", rtol),
+                 _checks.real("atol", atol), _checks.whole("scan_points", scan_points, 8))
     if mechanism == "five-stage":
         return DiveResult(_core._build_five_stage(*arguments), name)
     try:
@@ -235,7 +235,11 @@ def kick_timing_energies(L0, rest: str, taus, move: str, shape_time: float = 0.2
     import numpy as np
 
     body = resolve_body(body)
-    taus = np.asarray(taus, dtype=float)
-    flat = _core._kick_timing_energies(body, np.asarray(L0, dtype=float), _core.Stage.rest(rest, 0.0),
-                                       taus.ravel().tolist(), _core.Stage.move(move, shape_time, profile), rtol, atol)
+    taus = _checks.array("taus", taus)
+    L0 = _checks.array("L0", L0, (3,))
+    rest_stage = _core.Stage.rest(_checks.text("rest", rest), 0.0)
+    move_stage = _core.Stage.move(_checks.text("move", move), _checks.real("shape_time", shape_time),
+                                  _checks.text("profile", profile))
+    flat = _core._kick_timing_energies(body, L0, rest_stage, taus.ravel().tolist(), move_stage,
+                                       _checks.real("rtol", rtol), _checks.real("atol", atol))
     return flat.reshape(taus.shape)

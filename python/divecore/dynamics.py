@@ -7,29 +7,44 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _core
+from . import _checks, _core
 from ._core import Body, SequenceSummary, Stage
 from .bodies import resolve_body
 
 __all__ = ["Trajectory", "run", "trajectory"]
 
 
+def _stages(stages) -> list[Stage]:
+    if isinstance(stages, Stage):
+        return [stages]
+    try:
+        out = list(stages)
+    except TypeError:
+        raise TypeError(f"stages must be a sequence of divecore.Stage, got {type(stages).__name__}") from None
+    for k, s in enumerate(out):
+        if not isinstance(s, Stage):
+            raise TypeError(f"stages[{k}] must be a divecore.Stage, got {type(s).__name__}")
+    return out
+
+
+def _options(rtol, atol, max_steps) -> tuple[float, float, int]:
+    return _checks.real("rtol", rtol), _checks.real("atol", atol), _checks.whole("max_steps", max_steps, 1, 2**62)
+
+
 def _start(body: Body | None, L0, l: float, orientation):
     body = resolve_body(body)
     if L0 is None:
-        if not np.isfinite(l) or l <= 0:
-            raise ValueError(f"l = {l} is outside (0, inf)")
-        L0 = np.array([0.0, l, 0.0])
-    L0 = np.asarray(L0, dtype=float)
-    if L0.shape != (3,):
-        raise ValueError(f"L0 must have shape (3,), got {L0.shape}")
+        L0 = np.array([0.0, _checks.positive("l", l), 0.0])
+    L0 = _checks.array("L0", L0, (3,))
+    if not np.all(np.isfinite(L0)) or not np.any(L0):
+        raise ValueError(f"L0 = {L0.tolist()} must be finite and non-zero")
     if orientation is None:
         # l along the spatial y axis with no somersault; on the body z axis (a pure twist) that gauge
         # is singular, and the identity is used.
         on_axis = np.hypot(L0[0], L0[1]) <= 1e-12 * np.linalg.norm(L0)
         q0 = np.array([1.0, 0.0, 0.0, 0.0]) if on_axis else _core.aligned_orientation(L0)
     else:
-        q0 = np.asarray(orientation, dtype=float)
+        q0 = _checks.array("orientation", orientation)
     if q0.shape != (4,):
         raise ValueError(f"orientation must be a quaternion of shape (4,), got {q0.shape}")
     return body, L0, q0
@@ -55,8 +70,11 @@ def run(
     2 E_i tau_i / l, somersaults m_i and twists n_i; the totals follow. exact_rigid evaluates rest
     stages from the exact solution instead of integrating them.
     """
+    stages = _stages(stages)
+    rtol, atol, max_steps = _options(rtol, atol, max_steps)
+    exact_rigid = _checks.flag("exact_rigid", exact_rigid)
     body, L0, q0 = _start(body, L0, l, orientation)
-    return _core._run_sequence(body, list(stages), L0, q0, rtol, atol, exact_rigid, max_steps)
+    return _core._run_sequence(body, stages, L0, q0, rtol, atol, exact_rigid, max_steps)
 
 
 @dataclass(frozen=True)
@@ -87,14 +105,14 @@ def trajectory(
 ) -> Trajectory:
     """The dense trajectory of `stages` at the given ascending times (default: `samples` equally
     spaced times over the whole sequence), from the integrator's dense output."""
+    stages = _stages(stages)
+    rtol, atol, max_steps = _options(rtol, atol, max_steps)
     body, L0, q0 = _start(body, L0, l, orientation)
-    stages = list(stages)
     if times is None:
-        if samples < 2:
-            raise ValueError(f"samples = {samples} is outside [2, inf)")
+        samples = _checks.whole("samples", samples, 2)
         total = sum(s.duration for s in stages)
         times = np.linspace(0.0, total, samples)
-    times = np.asarray(times, dtype=float)
+    times = _checks.array("times", times)
     if times.ndim != 1:
         raise ValueError(f"times must be one-dimensional, got shape {times.shape}")
     data = _core._sample_sequence(body, stages, L0, q0, times.tolist(), rtol, atol, max_steps)

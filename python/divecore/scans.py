@@ -7,15 +7,17 @@ a progress callback can report and Ctrl-C stops cleanly between chunks, keeping 
 from __future__ import annotations
 
 import math
+import numbers
 import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _core
+from . import _checks, _core
 from ._core import Body, Stage
 from .bodies import resolve_body
+from .dynamics import _stages
 
 __all__ = ["ScanResult", "scan", "scan_e5"]
 
@@ -56,7 +58,7 @@ def _axis(spec, stages: Sequence[Stage]) -> tuple[str, int, np.ndarray]:
     if name == "duration":
         if len(spec) != 3:
             raise ValueError("a duration axis is ('duration', stage_index, values)")
-        stage = int(spec[1])
+        stage = _checks.whole("the stage index of a duration axis", spec[1], -(2**62))
         if not 0 <= stage < len(stages):
             raise ValueError(f"stage index {stage} is outside [0, {len(stages)})")
         values = spec[2]
@@ -66,7 +68,7 @@ def _axis(spec, stages: Sequence[Stage]) -> tuple[str, int, np.ndarray]:
         stage, values = -1, spec[1]
     else:
         raise ValueError(f"scan parameter {name!r} is not one of duration, l, shape_time")
-    values = np.asarray(values, dtype=float)
+    values = _checks.array(f"the values of the {name} axis", values)
     if values.ndim != 1 or values.size == 0:
         raise ValueError(f"the values of the {name} axis must be a non-empty 1-D array, got shape {values.shape}")
     return name, stage, values
@@ -94,17 +96,24 @@ def scan(
     integrals=False skips the rests' areas (fastest for energy scans; somersaults and twists are
     then NaN). progress(done, total) is called after each chunk; KeyboardInterrupt stops between
     chunks and returns what was done (completed = False)."""
-    stages = list(stages)
+    stages = _stages(stages)
     if not stages:
-        raise ValueError("stages is empty")
+        raise ValueError("stages is empty: a scan needs at least one stage")
     body = resolve_body(body)
     if threads is None:
         threads = 0
-    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 0:
-        raise ValueError(f"threads = {threads!r} is outside [1, inf) (None or 0: all cores)")
-    L0 = np.array([0.0, l, 0.0]) if L0 is None else np.asarray(L0, dtype=float)
-    if L0.shape != (3,):
-        raise ValueError(f"L0 must have shape (3,), got {L0.shape}")
+    if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, numbers.Integral):
+        raise TypeError(f"threads must be None or a whole number, got {type(threads).__name__}")
+    if not 0 <= threads <= 4096:
+        raise ValueError(f"threads = {threads!r} is outside [1, 4096] (None or 0: all cores)")
+    threads = int(threads)
+    if chunk is not None:
+        chunk = _checks.whole("chunk", chunk, 1, 2**62)
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress must be None or a callable progress(done, total), got {type(progress).__name__}")
+    rtol, atol = _checks.real("rtol", rtol), _checks.real("atol", atol)
+    summaries, integrals = _checks.flag("summaries", summaries), _checks.flag("integrals", integrals)
+    L0 = np.array([0.0, _checks.positive("l", l), 0.0]) if L0 is None else _checks.array("L0", L0, (3,))
     axes = [_axis(axis, stages)] + ([_axis(second, stages)] if second is not None else [])
     shape = tuple(a[2].size for a in axes)
     total = math.prod(shape)
@@ -183,8 +192,10 @@ def scan_e5(
     from (0, l, 0), the DU rest for tau_3, then the `kick` move over shape_time) or fig:E5tk
     (realistic=False: the LU and `kick` kicks). Returns a ScanResult with `.energy` shaped like tau3."""
     body = resolve_body(body)
-    tau3 = np.asarray(tau3, dtype=float)
-    if realistic:
+    tau3 = _checks.array("tau3", tau3)
+    l, shape_time = _checks.positive("l", l), _checks.real("shape_time", shape_time)
+    kick = _checks.text("kick", kick)
+    if _checks.flag("realistic", realistic):
         start = _core._run_sequence(body, [Stage.move("LU", shape_time)], np.array([0.0, l, 0.0]),
                                     np.array([1.0, 0, 0, 0]), rtol, atol, True, 1_000_000).end
         second = Stage.move(kick, shape_time)

@@ -1,0 +1,69 @@
+"""Argument checks of the Python layer: wrong types are a TypeError, wrong values a ValueError,
+each naming the argument (finiteness and ranges are checked again, and named, by the core)."""
+
+from __future__ import annotations
+
+import math
+import numbers
+from typing import Any
+
+import numpy as np
+
+INT_MAX = 2**31 - 1
+
+
+def real(name: str, value: Any) -> float:
+    """A real number (not a bool, not text) as a float."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    return float(value)
+
+
+def positive(name: str, value: Any) -> float:
+    """A finite real number > 0."""
+    value = real(name, value)
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"{name} = {value} is outside (0, inf)")
+    return value
+
+
+def whole(name: str, value: Any, lower: int, upper: int = INT_MAX) -> int:
+    """An integer in [lower, upper]; a float is accepted when it is a whole number."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a whole number, got {type(value).__name__}")
+    if not float(value).is_integer():
+        raise ValueError(f"{name} = {value!r} is not a whole number")
+    value = int(value)
+    if not lower <= value <= upper:
+        bound = "inf)" if upper >= INT_MAX else f"{upper}]"
+        raise ValueError(f"{name} = {value} is outside [{lower}, {bound}")
+    return value
+
+
+def flag(name: str, value: Any) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {type(value).__name__}")
+    return bool(value)
+
+
+def array(name: str, value: Any, shape: tuple[int, ...] | None = None) -> np.ndarray:
+    """A float64 array of real numbers (None, text, complex and objects are a TypeError), of `shape`
+    when given (else any shape)."""
+    if value is None or isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be a real number or an array of real numbers, got {type(value).__name__}")
+    try:
+        a = np.asarray(value)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be an array of real numbers, got {type(value).__name__}") from None
+    if a.dtype.kind not in "fiub":
+        raise TypeError(f"{name} must be an array of real numbers, got {type(value).__name__} of {a.dtype}")
+    a = a.astype(float)
+    if shape is not None and a.shape != shape:
+        raise ValueError(f"{name} must have shape {shape}, got {a.shape}")
+    return a
+
+
+def text(name: str, value: Any) -> str:
+    if not isinstance(value, str):
+        raise TypeError(f"{name} must be a string, got {type(value).__name__}")
+    return value
