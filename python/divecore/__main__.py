@@ -23,6 +23,16 @@ def _positive(kind):
     return parse
 
 
+def _finite(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if value != value or value in (float("inf"), float("-inf")):
+        raise argparse.ArgumentTypeError(f"{text} is not finite")
+    return value
+
+
 def _body(args: argparse.Namespace):
     from .bodies import resolve_body
 
@@ -72,8 +82,8 @@ def _scan(args: argparse.Namespace) -> str:
 
     from .scans import scan_e5
 
-    if args.n < 1:
-        raise ValueError(f"-n = {args.n} is outside [1, inf)")
+    if not 1 <= args.n <= 10**9:
+        raise ValueError(f"-n = {args.n} is outside [1, 1e9]")
     if not args.to >= getattr(args, "from"):
         raise ValueError(f"--to = {args.to} is below --from = {getattr(args, 'from')}")
     if getattr(args, "from") < 0:
@@ -227,8 +237,8 @@ def build_parser() -> argparse.ArgumentParser:
         "stops and keeps the timings done.",
     )
     scan.add_argument("what", choices=["e5"], help="which scan")
-    scan.add_argument("--from", type=float, default=0.0, help="first tau_3 in s (default 0)")
-    scan.add_argument("--to", type=float, default=0.1, help="last tau_3 in s (default 0.1)")
+    scan.add_argument("--from", type=_finite, default=0.0, help="first tau_3 in s (default 0)")
+    scan.add_argument("--to", type=_finite, default=0.1, help="last tau_3 in s (default 0.1)")
     scan.add_argument("-n", type=int, default=1000, help="number of timings (default 1000)")
     scan.add_argument("--realistic", action="store_true",
                       help="realistic arm moves over --shape-time (fig:E5slow); default: the kick model (fig:E5tk)")
@@ -281,9 +291,12 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         print(args.run(args))
-    except (ValueError, TypeError, RuntimeError, ImportError) as error:
+    except (ValueError, TypeError, RuntimeError, ImportError, OSError) as error:
         message = str(error).splitlines()[0] if str(error) else type(error).__name__
         print(f"divecore: error: {message}", file=sys.stderr)
+        return 1
+    except MemoryError:
+        print("divecore: error: out of memory (ask for fewer points or frames)", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print("divecore: interrupted", file=sys.stderr)

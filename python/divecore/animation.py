@@ -77,6 +77,11 @@ class Frame(NamedTuple):
 # Arguments
 
 
+#: the largest picture side in pixels and the most frames of one animation
+MAX_SIZE = 4096
+MAX_FRAMES = 100_000
+
+
 def _positive(name: str, value) -> float:
     try:
         v = float(value)
@@ -93,8 +98,8 @@ def _size(size) -> tuple[int, int]:
         w_, h_ = int(w), int(h)
     except (TypeError, ValueError):
         raise ValueError(f"size = {size!r} must be (width, height) in pixels") from None
-    if w_ != w or h_ != h or w_ < 32 or h_ < 32:
-        raise ValueError(f"size = {size!r} must be two whole numbers of pixels, each at least 32")
+    if w_ != w or h_ != h or not (32 <= w_ <= MAX_SIZE and 32 <= h_ <= MAX_SIZE):
+        raise ValueError(f"size = {size!r} must be two whole numbers of pixels, each in [32, {MAX_SIZE}]")
     return w_, h_
 
 
@@ -119,7 +124,11 @@ def frame_times(total_time: float, fps: float = 25, speed: float = 1.0) -> np.nd
     total = _positive("total_time", total_time)
     fps = _positive("fps", fps)
     speed = _positive("speed", speed)
-    n = max(2, math.ceil(total * fps / speed - 1e-9))
+    exact = total * fps / speed
+    if not exact <= MAX_FRAMES:
+        raise ValueError(f"the animation would have {exact:.3g} frames (total_time * fps / speed = {total:g} * {fps:g} / "
+                         f"{speed:g}); at most {MAX_FRAMES}: lower fps or raise speed")
+    n = max(2, math.ceil(exact - 1e-9))
     t = np.arange(n, dtype=float) * (speed / fps)
     t[-1] = total
     return np.minimum(t, total)
