@@ -156,6 +156,22 @@ def test_ellipj_mpmath_unreduced_spot_checks():
             assert abs(dn - mp.ellipfun("dn", u, m=m)) <= ABS_TOL
 
 
+@pytest.mark.parametrize("m", [1e-6, 1e-3, 0.1, 0.3, 0.5, 0.7, 0.944, 0.99, 0.999999])
+def test_ellipj_huge_arguments(m):
+    # The reduction modulo 2K: absolute error <= 2e-15 + 4e-26 |u| (the documented bound, from
+    # q pi corr rounded in double precision), up to the limit |u| <= 2^53; beyond it a ValueError.
+    for u in [1e6, -3.3e9, 1e12, 7.7e14, 2.0**53]:
+        got = divecore.ellipj(u, m)
+        with mp.workdps(60):
+            refs = [mp.ellipfun(f, mp.mpf(u), m=mp.mpf(m)) for f in ("sn", "cn", "dn")]
+        for value, ref in zip(got[:3], refs):
+            assert abs(value - float(ref)) <= 2e-15 + 4e-26 * abs(u), (u, m)
+    with pytest.raises(ValueError, match=r"u = 1e\+300 is outside \[-2\^53, 2\^53\]"):
+        divecore.ellipj(1e300, m)
+    assert divecore.ellipj(1e300, 0.0)[0] == math.sin(1e300)  # m = 0 and m = 1 need no reduction
+    assert divecore.ellipj(1e300, 1.0)[0] == 1.0
+
+
 def test_special_values():
     assert divecore.ellipk(0.0) == pytest.approx(math.pi / 2, rel=1e-16)
     assert divecore.ellipe(0.0) == pytest.approx(math.pi / 2, rel=1e-16)

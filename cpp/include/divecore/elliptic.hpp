@@ -200,6 +200,9 @@ struct JacobiElliptic {
   double sn, cn, dn, am;
 };
 
+/// The largest |u| ellipj takes for 0 < m < 1: 2^53.
+inline constexpr double kMaxJacobiArgument = 9007199254740992.0;
+
 /// Jacobi sn, cn, dn and am of (u, m), 0 <= m <= 1 (parameter m = k^2), any finite real u.
 /// Special cases: u = 0 -> (0, 1, 1, 0); m = 0 -> (sin u, cos u, 1, u);
 /// m = 1 -> (tanh u, sech u, sech u, gd(u) = atan(sinh u)).
@@ -219,8 +222,12 @@ struct JacobiElliptic {
 ///     cancellation).  am(r) = atan2(S, C) in [-pi/2, pi/2].
 /// Only one sin/cos pair and one atan2 are needed (the amplitude back-substitution of A&S 16.4
 /// needs one asin per level, and its asin(x), x -> 1, loses accuracy like 1/sqrt(kc) as m -> 1).
-/// Measured absolute errors are below 2e-15 for |u| <= 1e6.
-/// Throws std::invalid_argument if u or m is not finite, std::domain_error if m is outside [0, 1].
+/// Measured absolute errors (against mpmath at 60 digits) are below 2e-15 + 4e-26 |u|: full
+/// accuracy up to |u| ~ 1e10, 3e-10 at |u| = 2^53. The remainder's error is that of q pi corr,
+/// rounded in double precision.
+/// Throws std::invalid_argument if u or m is not finite, std::domain_error if m is outside [0, 1]
+/// or, for 0 < m < 1, |u| > kMaxJacobiArgument = 2^53 (beyond it the reduction modulo 2K is not
+/// carried to any useful accuracy).
 inline JacobiElliptic ellipj(double u, double m) {
   detail::require_finite("ellipj", "u", u);
   detail::require_finite("ellipj", "m", m);
@@ -231,6 +238,7 @@ inline JacobiElliptic ellipj(double u, double m) {
     const double sech = 1.0 / std::cosh(u);  // cosh overflow -> 0, correctly
     return {std::tanh(u), sech, sech, std::atan(std::sinh(u))};
   }
+  detail::require_in(std::fabs(u) <= kMaxJacobiArgument, "ellipj", "u", u, "[-2^53, 2^53] (for 0 < m < 1)");
 
   // 1. Descent.  From the worst m = 1 - 2^-53 it takes N = 7 levels, so the projective T below
   //    stays under 2^(2^N) = 2^128; the cap is never reached.
@@ -255,11 +263,13 @@ inline JacobiElliptic ellipj(double u, double m) {
   int n = 0;
   double mu = m;  // parameter of the bottom level
   if (m > level_tol * level_tol) {
-    double c;
+    // c_1 = (1 - kc) / 2 = m / (2 (1 + kc)) and c_{j+1} = c_j^2 / (4 a_{j+1}): free of the
+    // cancellation in (a_j - b_j) / 2, so mu_N = (c_N / a_N)^2 and the K of step 2 keep every digit.
+    double c = 0.5 * m / (1.0 + b[0]);
     do {
       a[n + 1] = 0.5 * (a[n] + b[n]);
       b[n + 1] = std::sqrt(a[n] * b[n]);
-      c = 0.5 * (a[n] - b[n]);  // absolute error ~ eps a_j, harmless: c_j only enters next to a_j
+      if (n > 0) c = c * c / (4.0 * a[n + 1]);
       const double ra = 1.0 / a[n + 1];
       k[n + 1] = c * ra;
       kp[n + 1] = a[n] * ra;  // 1 + k = a_{j-1} / a_j
@@ -280,15 +290,15 @@ inline JacobiElliptic ellipj(double u, double m) {
   }
 
   // 2. Reduction modulo 2K, done on the bottom-level argument v = a_N u.  With exact AGM values,
-  //    K = K(mu_N) / a_N = pi / (2 a_N) (1 + mu/4 + 9 mu^2/64 + O(mu^3)), so
-  //      a_N (u - 2Kq) = a_N u - q pi (1 + corr),  corr = mu/4 + 9 mu^2/64 - ea / a_N + O(2^-84),
+  //    K = K(mu_N) / a_N = pi / (2 a_N) (1 + mu/4 + 9 mu^2/64 + 25 mu^3/256 + 1225 mu^4/16384 + O(mu^5)),
+  //    so a_N (u - 2Kq) = a_N u - q pi (1 + corr), corr = [the series - 1] - ea / a_N + O(2^-140),
   //    and a_N u - q pi is formed exactly (TwoProd, pi as pi_hi + pi_lo, Sterbenz for the
   //    difference); q pi corr (<= 1e-9 q pi) is needed only in double precision.  The error of
   //    a_N itself (a few ulps) only perturbs v relatively, which is harmless once |v| <= pi/2.
   double v = a[n] * u;
   double turns = 0.0;  // q, the number of half periods 2K removed
   if (reduce) {
-    const double corr = mu * (0.25 + mu * (9.0 / 64.0)) - ea / a[n];
+    const double corr = mu * (0.25 + mu * (9.0 / 64.0 + mu * (25.0 / 256.0 + mu * (1225.0 / 16384.0)))) - ea / a[n];
     const double half_period = detail::pi * (1.0 + corr);  // pi (1 + corr) in units of v
     double vh, vl;
     detail::two_prod(a[n], u, vh, vl);

@@ -160,6 +160,11 @@ class RigidOrbit {
   Eigen::Vector3d principal_momentum(double t) const {
     detail::require_finite("RigidOrbit", "t", t);
     const double tau = frequency_ * t + phase0_;
+    if (region_ != Region::separatrix && !(std::fabs(tau) <= kMaxJacobiArgument)) {
+      const double most = kMaxJacobiArgument / frequency_;
+      detail::require_in(false, "RigidOrbit", "t", t,
+                         ("[-" + detail::format_value(most) + ", " + detail::format_value(most) + "] (omega t within 2^53)").c_str());
+    }
     if (region_ == Region::separatrix) {
       if (resting_) return Eigen::Vector3d(0, sign_ * l_, 0);
       const double sech = 1 / std::cosh(tau), tanh = std::tanh(tau);
