@@ -168,6 +168,17 @@ def test_impossible_requests_say_why():
     assert issubclass(divecore.DiveImpossible, ValueError)
 
 
+@pytest.mark.parametrize("twists", [1, 3, 5])
+def test_long_final_pure_somersaults(twists):
+    # The final rest sits at an unstable equilibrium and amplifies the return error (~6e-9 l at
+    # rtol 1e-10) by about exp(omega tau_9): up to 6 somersaults the dive still comes out within
+    # 1e-7 somersault of the request; at 8 the amplified error (~1e-4) refuses the dive, saying why.
+    dive = divecore.build_dive(6, twists)
+    assert abs(dive.summary.somersaults - 6) < 1e-7
+    with pytest.raises(divecore.DiveImpossible, match=r"final pure somersault of 4\.\d+ s, an unstable equilibrium"):
+        divecore.build_dive(8, twists)
+
+
 def test_json_keys(dive):
     d = dive.to_dict()
     for key in ("l", "shape_time", "somersaults", "twists", "total_time", "total_area", "stages"):

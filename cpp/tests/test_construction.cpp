@@ -33,6 +33,15 @@ int main() {
   divecore::DiveRequest few = request;
   few.somersaults = 0.5;
   CHECK_THROWS(divecore::build_nine_stage(body, few), divecore::DiveImpossible);
+  // Long final pure somersaults: 6 somersaults hold (the unstable equilibrium amplifies the return
+  // error to ~1e-8), 8 do not (~1e-4): refused with the reason, not a failed internal check.
+  divecore::DiveRequest six = request;
+  six.somersaults = 6;
+  CHECK(divecore::build_nine_stage(body, six).somersault_error < 1e-6);
+  divecore::DiveRequest eight = request;
+  eight.somersaults = 8;
+  CHECK_THROWS_WITH(divecore::build_nine_stage(body, eight), divecore::DiveImpossible, "unstable equilibrium",
+                    "fewer somersaults");
   divecore::DiveRequest bad = request;
   bad.l = -1;
   CHECK_THROWS(divecore::build_nine_stage(body, bad), std::invalid_argument);

@@ -108,23 +108,39 @@ struct LxZeros {
   }
 };
 
-/// Summary checks: somersaults to 1e-9 (10 rtol for looser tolerances); the state entering the final rest back at (0, l, 0) and the
-/// twists whole, to the integration tolerance. (Checked where the final pure somersault starts: that
-/// rest sits at an unstable equilibrium and amplifies any deviation by exp(omega tau_1), as it would
-/// a real diver's.)
-inline void check_dive(const char* fn, Dive& dive) {
+/// Summary checks. The construction itself (a bug, std::runtime_error, if it fails): the
+/// somersaults up to the final rest plus those of that rest held exactly at (0, l, 0) equal the
+/// request to 1e-9 (10 rtol for looser tolerances); the state entering the final rest is back at
+/// (0, l, 0) and the twists whole, to the integration tolerance. The dive as integrated: the final
+/// pure somersault sits at an unstable equilibrium and amplifies the return error by about
+/// exp(omega tau_1), as it would a real diver's; when that leaves the requested somersaults by more
+/// than 1e-6 the dive is refused (DiveImpossible), since it cannot be held.
+inline void check_dive(const char* fn, Dive& dive, const Body& body) {
   const DiveRequest& request = dive.request;
   const double l = request.l;
   const StageSummary& last = dive.summary.stages.back();
+  const double pure_energy = energy(body.inertia(arm_path("UU").from), Eigen::Vector3d(0, l, 0));
+  const double held = pure_energy * last.duration / (3.14159265358979323846 * l);  // eq:slowkickphi's rest
+  const double construction_error = std::abs(dive.summary.somersaults - last.somersaults + held - request.somersaults);
   dive.somersault_error = std::abs(dive.summary.somersaults - request.somersaults);
   dive.return_error = (last.start - Eigen::Vector3d(0, l, 0)).norm() / l;
   dive.twist_error = std::abs(dive.summary.twists - last.twists - request.twists);
   const double tolerance = 1e3 * std::max(request.rtol, request.atol);
   const double somersault_tolerance = std::max(1e-9, 10 * std::max(request.rtol, request.atol));
-  if (dive.somersault_error > somersault_tolerance || dive.return_error > tolerance || dive.twist_error > tolerance) {
+  if (construction_error > somersault_tolerance || dive.return_error > tolerance || dive.twist_error > tolerance) {
     throw std::runtime_error(std::string(fn) + ": the constructed dive fails its checks (somersault error " +
-                             format_value(dive.somersault_error) + ", return error " + format_value(dive.return_error) +
+                             format_value(construction_error) + ", return error " + format_value(dive.return_error) +
                              ", twist error " + format_value(dive.twist_error) + ")");
+  }
+  if (dive.somersault_error > std::max(1e-6, somersault_tolerance)) {
+    std::ostringstream why;
+    why.precision(3);
+    why << request.somersaults << " somersaults with " << request.twists << " twist" << (request.twists == 1 ? "" : "s")
+        << " need a final pure somersault of " << seconds(last.duration)
+        << ", an unstable equilibrium: it amplifies the return error (" << dive.return_error << " l at rtol "
+        << request.rtol << ") to a somersault error of " << dive.somersault_error
+        << ", more than 1e-6: ask for fewer somersaults or more twists (or a tighter rtol)";
+    throw DiveImpossible(why.str());
   }
 }
 
@@ -220,7 +236,7 @@ class Construction {
     const double middle = dive_.stages[dive_.stages.size() / 2].duration();
     dive_.whole_periods5 = static_cast<int>(std::floor(middle / middle_orbit.period()));
     dive_.summary = run(dive_.stages);
-    check_dive(fn_, dive_);
+    check_dive(fn_, dive_, body_);
     return dive_;
   }
 
