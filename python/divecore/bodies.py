@@ -43,6 +43,7 @@ from __future__ import annotations
 import abc
 import json
 import math
+import numbers
 import os
 from typing import Any, Iterable, Mapping, Sequence, Union
 
@@ -93,6 +94,8 @@ def _axis_rotation(axis: str) -> np.ndarray:
 
 
 def _positive(name: str, value: float, allow_zero: bool = False) -> float:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name}: must be a real number, got {type(value).__name__}")
     v = float(value)
     if not math.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
         raise ValueError(f"{name}: must be a finite {'non-negative' if allow_zero else 'positive'} number, got {value!r}")
@@ -117,15 +120,23 @@ class Solid(abc.ABC):
         if p.shape != (3,) or not np.all(np.isfinite(p)):
             raise ValueError(f"position: must be 3 finite numbers, got {position!r}")
         self.position = p
-        vol = self.volume
-        if vol <= 0:
-            raise ValueError(f"{type(self).__name__}: the volume must be positive")
+        try:
+            vol = self.volume
+            inertia = self._local_inertia_unit()
+        except OverflowError:
+            vol, inertia = math.inf, None
+        if not (math.isfinite(vol) and vol > 0) or inertia is None or not np.all(np.isfinite(inertia)):
+            raise ValueError(f"{type(self).__name__}: the volume {vol!r} (m^3) and its inertia must be finite and "
+                             "positive (dimensions in metres)")
         if mass is not None:
             self.mass = _positive("mass", mass)
             self.density = self.mass / vol
         else:
             self.density = _positive("density", density)
             self.mass = self.density * vol
+        if not (math.isfinite(self.mass) and math.isfinite(self.density) and self.mass > 0 and self.density > 0):
+            raise ValueError(f"{type(self).__name__}: mass {self.mass!r} kg and density {self.density!r} kg/m^3 "
+                             "must be finite and positive")
 
     _has_axis = False
 
