@@ -68,11 +68,17 @@ def _table(args: argparse.Namespace) -> str:
     return table.format(args.format)
 
 
+def _one_line(message: str) -> str:
+    """The first line of a message, control characters escaped (an argument may hold any)."""
+    first = message.split("\n", 1)[0]
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in first)
+
+
 class _Parser(argparse.ArgumentParser):
     """Usage errors as one line on stderr (exit status 2), no usage dump."""
 
     def error(self, message: str):
-        self.exit(2, f"{self.prog}: error: {message}\n")
+        self.exit(2, f"{self.prog}: error: {_one_line(message)}\n")
 
 
 def _scan(args: argparse.Namespace) -> str:
@@ -292,7 +298,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         print(args.run(args))
     except (ValueError, TypeError, RuntimeError, ImportError, OSError) as error:
-        message = str(error).splitlines()[0] if str(error) else type(error).__name__
+        message = _one_line(str(error)) if str(error) else type(error).__name__
         print(f"divecore: error: {message}", file=sys.stderr)
         return 1
     except MemoryError:

@@ -382,22 +382,34 @@ class Stadium(StadiumSolid):
 # combining parts
 
 
-def _part_data(p) -> tuple[float, np.ndarray, np.ndarray]:
+def _part_data(p, k: int = 0) -> tuple[float, np.ndarray, np.ndarray]:
     if isinstance(p, Solid):
         return p.mass, p.centre_of_mass, p.inertia
     if isinstance(p, tuple) and len(p) == 3:
         m, c, I = p
-        return float(m), np.asarray(c, dtype=float).reshape(3), np.asarray(I, dtype=float).reshape(3, 3)
-    if all(hasattr(p, a) for a in ("mass", "centre_of_mass", "inertia")):
-        return float(p.mass), np.asarray(p.centre_of_mass, float), np.asarray(p.inertia, float)
-    raise TypeError(f"combine: a part must be a Solid or a (mass, centre, inertia) tuple, got {p!r}")
+    elif all(hasattr(p, a) for a in ("mass", "centre_of_mass", "inertia")):
+        m, c, I = p.mass, p.centre_of_mass, p.inertia
+    else:
+        raise TypeError(f"combine: a part must be a Solid or a (mass, centre, inertia) tuple, got {p!r}")
+    where = f"combine: part {k}"
+    m = _positive(f"{where} mass", m)
+    try:
+        c = np.asarray(c, dtype=float)
+        I = np.asarray(I, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{where}: the centre and the inertia must be arrays of numbers") from None
+    if c.shape != (3,) or not np.all(np.isfinite(c)):
+        raise ValueError(f"{where}: the centre must be 3 finite numbers, got {c.tolist()!r}")
+    if I.shape != (3, 3) or not np.all(np.isfinite(I)):
+        raise ValueError(f"{where}: the inertia must be a finite 3x3 matrix, got shape {I.shape}")
+    return m, c, I
 
 
 def combine(parts: Iterable[Any]) -> tuple[float, np.ndarray, np.ndarray]:
     """(mass, centre of mass, inertia about the centre of mass) of rigidly joined parts, by the
     parallel-axis theorem: I = sum_k (I_k + m_k (|d_k|^2 1 - d_k d_k^T)), d_k = c_k - c.
     A part is a ``Solid`` or a tuple (mass, centre (3,), inertia about that centre (3, 3))."""
-    data = [_part_data(p) for p in parts]
+    data = [_part_data(p, k) for k, p in enumerate(parts)]
     if not data:
         raise ValueError("combine: no parts")
     M = sum(m for m, _, _ in data)
