@@ -1,0 +1,246 @@
+"""Fuzzing the public Python API (issue #7): random types and values into every public function,
+more than 10^4 calls in all. Each call must return (with no NaN in what it returns) or raise
+ValueError, TypeError, divecore.IntegrationError or OSError; anything else, a crash or a hang
+fails. A watchdog ends the process with a traceback if one call runs past WATCHDOG seconds (a
+hang, not a speed test). Not in the default run: `python -m pytest -m fuzz` (README, .ci/run)."""
+
+from __future__ import annotations
+
+import dataclasses
+import faulthandler
+import math
+import sys
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+import divecore
+from divecore import Body, RigidOrbit, Stage
+from divecore.__main__ import main as cli
+
+pytestmark = pytest.mark.fuzz
+
+WATCHDOG = 120.0
+EXAMPLES = 400  # per target: with the targets below, about 2 10^4 calls
+ALLOWED = (ValueError, TypeError, divecore.IntegrationError, OSError)
+CALLS = {"count": 0}
+
+BODY = Body.frohlich()
+I_UU = BODY.inertia(math.pi, math.pi)
+ORBIT = RigidOrbit(I_UU, [0.0, 100.0, 1.0])
+STAGES = [Stage.rest("UU", 0.1), Stage.move("LU", 0.2), Stage.rest("DU", 0.05), Stage.kick("HL"),
+          Stage.rest("UD", 0.1), Stage.move("LH", 0.2), Stage.rest("DU", 0.0), Stage.move("HU", 0.25, "quintic"),
+          Stage.rest_at([4.0, 0.0], 1.0), Stage.rest_at([0.1, 0.2, 0.3], 0.1)]
+
+# --- values --------------------------------------------------------------------------------------
+
+special = st.sampled_from([0.0, -0.0, 1.0, -1.0, 0.5, math.pi, 2 * math.pi, 1e-300, 5e-324, 1e300, 1 - 1e-16,
+                           math.nan, math.inf, -math.inf, 100.0, 0.25, 1802.0])
+floats = st.one_of(special, st.floats(allow_nan=True, allow_infinity=True), st.floats(-10, 10))
+ints = st.one_of(st.integers(-3, 12), st.integers(-2**70, 2**70))
+words = st.one_of(
+    st.sampled_from(["", "UU", "DU", "UD", "DD", "HL", "LH", "LU", "HU", "UL", "UH", "HH", "XX", "u", "513XD", "5131D",
+                     "5337D", "cubic", "quintic", "linear", "frohlich", "frohlich-parts", "nan", "1.5",
+                     "yeadon:/nonexistent", "auto", "nine-stage", "five-stage", "duration", "l", "shape_time", "e5",
+                     "/nonexistent/x.json", "x.toml"]),
+    st.text(max_size=6),
+)
+shapes = st.sampled_from([(), (0,), (1,), (2,), (3,), (4,), (2, 3), (3, 3), (5,)])
+arrays = st.one_of(
+    hnp.arrays(np.float64, shapes, elements=floats),
+    hnp.arrays(np.int64, shapes, elements=st.integers(-5, 5)),
+    hnp.arrays(np.complex128, shapes, elements=st.complex_numbers(max_magnitude=10)),
+    hnp.arrays(np.bool_, shapes),
+    st.just(np.array([None, 1.0], dtype=object)),
+)
+lists = st.lists(st.one_of(floats, ints), max_size=5)
+objects = st.one_of(st.sampled_from(STAGES), st.just(BODY), st.just(ORBIT), st.just(object()),
+                    st.just(lambda *a: None), st.dictionaries(words, floats, max_size=3))
+junk = st.one_of(st.none(), st.booleans(), floats, ints, st.complex_numbers(), words, st.binary(max_size=4), lists,
+                 st.lists(lists, max_size=3), arrays, objects, st.tuples(words, ints, lists))
+
+# Plausible values for one kind of argument, so that calls also get past the first check.
+angles = st.one_of(st.floats(-1, 4), st.sampled_from([0.0, math.pi, math.pi / 2]))
+small = st.floats(0, 0.5)
+stage_lists = st.one_of(st.lists(st.sampled_from(STAGES), max_size=4),
+                        st.just(STAGES[:6]), st.just([STAGES[2], STAGES[3]]))
+vec3 = st.one_of(st.lists(st.floats(-120, 120), min_size=3, max_size=3), st.just([0.0, 100.0, 0.0]))
+axes = st.one_of(st.tuples(st.just("duration"), st.integers(-1, 5), st.lists(small, max_size=4)),
+                 st.tuples(st.sampled_from(["l", "shape_time"]), st.lists(st.floats(-1, 200), max_size=3)))
+
+
+def arg(plausible=None):
+    return junk if plausible is None else st.one_of(junk, plausible, plausible)
+
+
+# --- checking one call ---------------------------------------------------------------------------
+
+
+def _numbers(value, depth=0):
+    """The floats a result holds (arrays, scalars, sequences and divecore's result objects)."""
+    if depth > 3:
+        return
+    if isinstance(value, (float, np.floating)):
+        yield float(value)
+    elif isinstance(value, np.ndarray) and value.dtype.kind == "f":
+        yield from value.ravel().tolist()
+    elif isinstance(value, (tuple, list)):
+        for v in value:
+            yield from _numbers(v, depth + 1)
+    elif isinstance(value, dict):
+        for v in value.values():
+            yield from _numbers(v, depth + 1)
+    elif isinstance(value, divecore.ScanResult):
+        for name in ("energy", "end", "duration"):
+            yield from _numbers(getattr(value, name), depth + 1)
+    elif dataclasses.is_dataclass(value):
+        for f in dataclasses.fields(value):
+            yield from _numbers(getattr(value, f.name), depth + 1)
+    elif isinstance(value, (divecore.SequenceSummary, divecore.StageSummary)):
+        yield from _numbers(value.to_dict(), depth + 1)
+    elif isinstance(value, RigidOrbit):
+        yield from _numbers([value.energy, value.momentum, value.parameter, value.frequency], depth + 1)
+    elif isinstance(value, divecore.DiveResult):
+        yield from _numbers([value.total_time, value.energy5, value.tau3, value.tau5], depth + 1)
+
+
+def check(fn, *args, **kwargs):
+    CALLS["count"] += 1
+    faulthandler.dump_traceback_later(WATCHDOG, exit=True, file=sys.__stderr__)
+    try:
+        result = fn(*args, **kwargs)
+    except ALLOWED:
+        return
+    finally:
+        faulthandler.cancel_dump_traceback_later()
+    bad = [x for x in _numbers(result) if math.isnan(x)]
+    assert not bad, f"{fn} returned NaN for {args!r} {kwargs!r}"
+
+
+FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None,
+                suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_too_large])
+
+# --- the targets: (name, function, positional argument strategies, keyword argument strategies) ---
+
+TARGETS = [
+    ("ellipk", divecore.ellipk, [arg(st.floats(-0.5, 1.5))], {}),
+    ("ellipe", divecore.ellipe, [arg(st.floats(-0.5, 1.5))], {}),
+    ("ellippi", divecore.ellippi, [arg(st.floats(-1e6, 2)), arg(st.floats(-0.5, 1.5))], {}),
+    ("ellipf", divecore.ellipf, [arg(st.floats(-1e3, 1e3)), arg(st.floats(-0.5, 1.5))], {}),
+    ("ellipj", divecore.ellipj, [arg(st.floats(-1e4, 1e4)), arg(st.floats(-0.5, 1.5))], {}),
+    ("Body.inertia", BODY.inertia, [arg(angles), arg(angles)], {}),
+    ("Body.momentum_shift", BODY.momentum_shift, [arg(angles), arg(angles), arg(floats), arg(floats)], {}),
+    ("Body.centres", BODY.centres, [arg(angles), arg(angles)], {}),
+    ("Body.principal", BODY.principal, [arg(angles), arg(angles)], {}),
+    ("Body.tilt", BODY.tilt, [arg(words)], {}),
+    ("Body.tilt_between", BODY.tilt_between, [arg(st.lists(angles, max_size=3)), arg(st.lists(angles, max_size=3))], {}),
+    ("abduction_inertia", divecore.abduction_inertia, [arg(st.just(BODY)), arg(angles), arg(angles)], {}),
+    ("abduction_momentum_coefficients", divecore.abduction_momentum_coefficients,
+     [arg(st.just(BODY)), arg(angles), arg(angles)], {}),
+    ("Segment", divecore.Segment, [arg(words), arg(floats), arg(st.just(np.eye(3))), arg(ints), arg(vec3), arg(vec3),
+                                   arg(vec3), arg(st.sampled_from([1.0, -1.0])), arg(ints)], {}),
+    ("Body", Body, [arg(st.just(list(BODY.segments))), arg(st.just(list(BODY.coordinates))),
+                    arg(st.lists(st.tuples(floats, floats), max_size=3))], {}),
+    ("principal_axes", divecore.principal_axes, [arg(hnp.arrays(np.float64, (3, 3), elements=st.floats(-5, 20)))], {}),
+    ("rotation_x", divecore.rotation_x, [arg(floats)], {}),
+    ("energy", divecore.energy, [arg(st.just(I_UU)), arg(vec3)], {}),
+    ("period", divecore.period, [arg(st.just(I_UU)), arg(st.floats(0, 6000)), arg(st.floats(-10, 200))], {}),
+    ("solid_angle", divecore.solid_angle, [arg(st.just(I_UU)), arg(st.floats(0, 6000)), arg(st.floats(-10, 200))], {}),
+    ("RigidOrbit", RigidOrbit, [arg(st.just(I_UU)), arg(vec3)], {}),
+    ("RigidOrbit.from_energy", RigidOrbit.from_energy,
+     [arg(st.just(I_UU)), arg(st.floats(0, 6000)), arg(st.floats(-10, 200)), arg(floats), arg(ints)], {}),
+    ("RigidOrbit.__call__", ORBIT, [arg(st.floats(-1e6, 1e6))], {}),
+    ("aligned_orientation", divecore.aligned_orientation, [arg(vec3)], {}),
+    ("somersault_angle", divecore.somersault_angle, [arg(st.just([1.0, 0, 0, 0])), arg(vec3)], {}),
+    ("rotation_of", divecore.rotation_of, [arg(st.lists(st.floats(-1, 1), min_size=4, max_size=4))], {}),
+    ("Stage.rest", Stage.rest, [arg(words), arg(st.floats(-1, 10))], {}),
+    ("Stage.move", Stage.move, [arg(words), arg(st.floats(-1, 10)), arg(words)], {}),
+    ("Stage.kick", Stage.kick, [arg(words)], {}),
+    ("Stage.rest_at", Stage.rest_at, [arg(st.lists(angles, max_size=3)), arg(small), arg(words)], {}),
+    ("Stage.move_between", Stage.move_between,
+     [arg(st.lists(angles, max_size=3)), arg(st.lists(angles, max_size=3)), arg(small), arg(words)], {}),
+    ("Stage.with_duration", STAGES[1].with_duration, [arg(st.floats(-1, 10))], {}),
+    ("Stage.shape", STAGES[1].shape, [arg(st.floats(-0.1, 0.3))], {}),
+    ("run", divecore.run, [arg(stage_lists), arg(vec3)],
+     {"l": arg(st.floats(-1, 200)), "rtol": arg(st.floats(1e-12, 1e-3)), "atol": arg(st.floats(1e-12, 1e-3)),
+      "exact_rigid": arg(st.booleans()), "max_steps": arg(st.integers(-1, 10**5)),
+      "orientation": arg(st.lists(st.floats(-1, 1), min_size=4, max_size=4))}),
+    ("trajectory", divecore.trajectory, [arg(stage_lists), arg(st.lists(small, max_size=4))],
+     {"samples": arg(st.integers(-1, 50)), "l": arg(st.floats(-1, 200))}),
+    ("build_dive", divecore.build_dive, [arg(st.floats(0, 5)), arg(st.integers(-1, 8)), arg(st.floats(-1, 300)),
+                                         arg(st.floats(-0.1, 0.6))],
+     {"profile": arg(words), "mechanism": arg(words), "scan_points": arg(st.integers(0, 64)),
+      "rtol": arg(st.floats(1e-12, 1e-6))}),
+    ("dive_from_code", divecore.dive_from_code, [arg(words), arg(st.floats(-1, 300)), arg(st.floats(-0.1, 0.6))], {}),
+    ("parse_code", divecore.parse_code, [arg(words)], {}),
+    ("kick_timing_energies", divecore.kick_timing_energies,
+     [arg(vec3), arg(words), arg(st.lists(small, max_size=4)), arg(words), arg(st.floats(-0.1, 0.6))], {}),
+    ("scan", divecore.scan, [arg(stage_lists), arg(axes), arg(axes)],
+     {"threads": arg(st.integers(-1, 4)), "chunk": arg(st.integers(-1, 4)), "l": arg(st.floats(-1, 200)),
+      "summaries": arg(st.booleans()), "integrals": arg(st.booleans())}),
+    ("scan_e5", divecore.scan_e5, [arg(st.lists(small, max_size=4))],
+     {"realistic": arg(st.booleans()), "kick": arg(words), "l": arg(st.floats(-1, 200)),
+      "shape_time": arg(st.floats(-0.1, 0.6)), "threads": arg(st.integers(-1, 4))}),
+    ("model_summary", divecore.model_summary, [arg(words)], {}),
+    ("resolve_body", divecore.resolve_body, [arg(words)], {}),
+    ("body_from_dict", divecore.body_from_dict, [arg(st.just(divecore.body_to_dict(BODY)))], {}),
+    ("combine", divecore.combine, [arg(st.lists(st.tuples(floats, vec3, st.just(np.eye(3))), max_size=3))], {}),
+    ("Sphere", divecore.Sphere, [arg(st.floats(-1, 1))], {"mass": arg(st.floats(-1, 10))}),
+    ("Cuboid", divecore.Cuboid, [arg(small), arg(small), arg(small)], {"density": arg(st.floats(-1, 2000))}),
+    ("TruncatedCone", divecore.TruncatedCone, [arg(small), arg(small), arg(small)], {"mass": arg(st.floats(-1, 10))}),
+    ("StadiumSolid", divecore.StadiumSolid, [arg(small), arg(small), arg(small), arg(small), arg(small)],
+     {"mass": arg(st.floats(-1, 10))}),
+    ("segment_from_parts", divecore.segment_from_parts, [arg(words), arg(st.lists(st.just(divecore.Sphere(0.1, mass=1))))],
+     {"joint": arg(vec3), "parent": arg(ints), "coordinate": arg(ints), "direction": arg(floats)}),
+]
+
+
+BY_NAME = {t[0]: t[1:] for t in TARGETS}
+
+
+@pytest.mark.parametrize("name", list(BY_NAME))
+@FUZZ
+@given(data=st.data())
+def test_public_function(name, data):
+    fn, positional, keywords = BY_NAME[name]
+    count = data.draw(st.integers(0, len(positional)), label="positional arguments")
+    args = [data.draw(s, label=f"arg{k}") for k, s in enumerate(positional[:count])]
+    names = data.draw(st.lists(st.sampled_from(sorted(keywords)), unique=True), label="keywords") if keywords else []
+    kwargs = {k: data.draw(keywords[k], label=k) for k in names}
+    check(fn, *args, **kwargs)
+
+
+tokens = st.one_of(
+    st.sampled_from(["model", "dive", "table", "scan", "e5", "five-stage", "nine-stage", "som2twi", "513XD", "5131D",
+                     "--somersaults", "--twists", "--l", "--shape-time", "--rtol", "--format", "--body", "--profile",
+                     "--mechanism", "-n", "--from", "--to", "--threads", "--kick", "--realistic", "--quiet", "json",
+                     "csv", "markdown", "text", "frohlich", "nine", "1.5", "3", "0", "-1", "nan", "inf", "1e9", "0.25",
+                     "100", "HL", "HU", "--version"]),
+    st.text(max_size=5),
+)
+
+
+@settings(FUZZ, suppress_health_check=[*FUZZ.suppress_health_check, HealthCheck.function_scoped_fixture])
+@given(argv=st.lists(tokens, max_size=7))
+def test_command_line(argv, capsys):
+    CALLS["count"] += 1
+    faulthandler.dump_traceback_later(WATCHDOG, exit=True, file=sys.__stderr__)
+    try:
+        status = cli(argv)
+    except SystemExit as exit:  # argparse: usage errors (2), --help and --version (0)
+        status = exit.code
+    finally:
+        faulthandler.cancel_dump_traceback_later()
+    out, err = capsys.readouterr()
+    assert "Traceback" not in err
+    if status not in (0, None):
+        assert len(err.strip().splitlines()) == 1, err
+
+
+def test_enough_calls():
+    # Runs after the targets above (file order): the issue asks for at least 10^4 calls.
+    print(f"fuzz: {CALLS['count']} calls", file=sys.stderr)
+    assert CALLS["count"] >= 10_000
