@@ -19,6 +19,11 @@ endif()
 
 option(DIVECORE_PYTHON "Build the Python module divecore._core" OFF)
 option(DIVECORE_TESTS "Build the C++ tests" ${PROJECT_IS_TOP_LEVEL})
+option(DIVECORE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (at -O1)" OFF)
+if(DIVECORE_SANITIZE)
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(cmake/PyPIEigen.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
