@@ -228,3 +228,12 @@ def test_five_stage_dive():
     _assert_not_uniform(figures.Lqfullcurve(d, samples=200))
     with pytest.raises(ValueError, match="9-stage"):
         figures.E5slow(d)
+
+
+def test_render_refuses_unknown_options(tmp_path):
+    # Each figure ignores the options of the others (one set of dive options serves all), but an
+    # option no figure takes is a mistake, not something to ignore.
+    with pytest.raises(TypeError, match=r"unknown option\(s\) \['shapetime'\]"):
+        figures.render("E5tk", tmp_path / "e5.png", shapetime=0.2)
+    with pytest.raises(ValueError, match="figure 'E6' is not one of"):
+        figures.render("E6", tmp_path / "e6.png")

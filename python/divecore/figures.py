@@ -728,6 +728,21 @@ def render(name: str, path, *, dpi: float = 150, **options):
     suffix = os.path.splitext(os.fspath(path))[1].lower().lstrip(".")
     if suffix not in FORMATS:
         raise ValueError(f"path {os.fspath(path)!r}: the format .{suffix} is not one of .png, .pdf, .svg")
+    unknown = sorted(set(options) - _option_names())
+    if unknown:
+        raise TypeError(f"render(): unknown option(s) {unknown}; the figures take {sorted(_option_names())}")
     fig = FIGURES[name](**options)
     fig.savefig(path, format=suffix, dpi=dpi)
     return fig
+
+
+@functools.lru_cache(maxsize=1)
+def _option_names() -> frozenset[str]:
+    """Every keyword some figure takes (each figure ignores the others' options, so that one set of
+    dive options serves all)."""
+    import inspect
+
+    names = set()
+    for f in FIGURES.values():
+        names |= {p.name for p in inspect.signature(f).parameters.values() if p.kind is not p.VAR_KEYWORD}
+    return frozenset(names)
