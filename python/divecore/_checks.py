@@ -27,6 +27,14 @@ def positive(name: str, value: Any) -> float:
     return value
 
 
+def bounded(name: str, value: Any, lower: float, upper: float) -> float:
+    """A real number in [lower, upper] (so finite when the bounds are)."""
+    value = real(name, value)
+    if not lower <= value <= upper:
+        raise ValueError(f"{name} = {value} is outside [{lower:g}, {upper:g}]")
+    return value
+
+
 def whole(name: str, value: Any, lower: int, upper: int = INT_MAX) -> int:
     """An integer in [lower, upper]; a float is accepted when it is a whole number."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
@@ -67,3 +75,11 @@ def text(name: str, value: Any) -> str:
     if not isinstance(value, str):
         raise TypeError(f"{name} must be a string, got {type(value).__name__}")
     return value
+
+
+MAX_INDENT = 64
+
+
+def indent(value: Any) -> int | None:
+    """A JSON indent: None (one line) or a whole number of spaces in [0, MAX_INDENT]."""
+    return None if value is None else whole("indent", value, 0, MAX_INDENT)

@@ -160,7 +160,8 @@ class DiveResult:
         }
 
     def to_json(self, indent: int | None = 2) -> str:
-        return json.dumps(self.to_dict(), indent=indent)
+        """The dive as JSON; `indent` is None (one line) or 0..64 spaces."""
+        return json.dumps(self.to_dict(), indent=_checks.indent(indent))
 
     def to_text(self) -> str:
         return self.table().to_text()

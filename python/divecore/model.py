@@ -8,6 +8,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from . import _checks
 from ._core import Body
 from .bodies import resolve_body
 
@@ -29,8 +30,9 @@ class ModelSummary:
     def to_dict(self) -> dict:
         return asdict(self)
 
-    def to_json(self) -> str:
-        return json.dumps(self.to_dict(), indent=2)
+    def to_json(self, indent: int | None = 2) -> str:
+        """The summary as JSON; `indent` is None (one line) or 0..64 spaces."""
+        return json.dumps(self.to_dict(), indent=_checks.indent(indent))
 
     def to_text(self) -> str:
         def diag(v):

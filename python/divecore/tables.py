@@ -11,6 +11,8 @@ from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from . import _checks
+
 __all__ = ["Column", "Table"]
 
 
@@ -83,7 +85,8 @@ class Table:
         return out
 
     def to_json(self, indent: int | None = 2) -> str:
-        return json.dumps(self.to_dict(), indent=indent)
+        """The table as JSON; `indent` is None (one line) or 0..64 spaces."""
+        return json.dumps(self.to_dict(), indent=_checks.indent(indent))
 
     def _cells(self) -> tuple[list[str], list[list[str]]]:
         headings = [c.heading + (f" ({c.unit})" if c.unit else "") for c in self.columns]
