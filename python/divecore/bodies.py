@@ -49,6 +49,7 @@ from typing import Any, Iterable, Mapping, Sequence, Union
 
 import numpy as np
 
+from . import _checks
 from ._core import Body, Segment
 
 __all__ = [
@@ -415,11 +416,14 @@ def combine(parts: Iterable[Any]) -> tuple[float, np.ndarray, np.ndarray]:
     M = sum(m for m, _, _ in data)
     if not M > 0:
         raise ValueError("combine: the total mass must be positive")
-    C = sum(m * c for m, c, _ in data) / M
-    I = np.zeros((3, 3))
-    for m, c, Ik in data:
-        d = c - C
-        I += Ik + m * (d @ d * np.eye(3) - np.outer(d, d))
+    with np.errstate(over="ignore", invalid="ignore"):
+        C = sum(m * c for m, c, _ in data) / M
+        I = np.zeros((3, 3))
+        for m, c, Ik in data:
+            d = c - C
+            I += Ik + m * (d @ d * np.eye(3) - np.outer(d, d))
+    if not (math.isfinite(M) and np.all(np.isfinite(C)) and np.all(np.isfinite(I))):
+        raise ValueError("combine: the parts' total mass, centre or inertia overflows (masses or distances too large)")
     return float(M), C, 0.5 * (I + I.T)
 
 
@@ -488,6 +492,9 @@ FROHLICH_TABLE: dict[str, tuple[float, str, tuple[float, ...]]] = {
 }
 
 
+MAX_PLACEMENT = 10.0  # metres: a part further than this from its frame's origin is not an athlete
+
+
 def frohlich_parts(
     *,
     leg_offset: float = 0.08,
@@ -520,7 +527,10 @@ def frohlich_parts(
 
     Returns {"trunk": [...], "left_arm": [...], "right_arm": [...], "joints": {"left_arm":
     trunk-frame point, "right_arm": ...}}; each arm's construction frame has the joint at the
-    origin."""
+    origin. Each placement is a length in [-MAX_PLACEMENT, MAX_PLACEMENT] metres."""
+    for name, value in (("leg_offset", leg_offset), ("arm_offset", arm_offset), ("shoulder_drop", shoulder_drop),
+                        ("arm_gap", arm_gap)):
+        _checks.bounded(name, value, -MAX_PLACEMENT, MAX_PLACEMENT)
     T = FROHLICH_TABLE
     trunk = [
         Sphere(T["head"][2][0], mass=T["head"][0], position=(0, 0, 0.30 + 0.11)),
@@ -897,6 +907,10 @@ def body_from_dict(d: Mapping[str, Any]) -> Body:
 def body_to_dict(body: Body, *, name: str | None = None) -> dict[str, Any]:
     """The body-file dict of a Body (SI units; diagonal inertias written as 3 moments, others as
     3x3). Floats are kept exactly: JSON round trips are bit-exact."""
+    if not isinstance(body, Body):
+        raise TypeError(f"body must be a divecore.Body, got {type(body).__name__}")
+    if name is not None:
+        _checks.text("name", name)
     segs = body.segments
     coords = list(body.coordinates)
     out_segs = []
@@ -930,8 +944,9 @@ def save_body(body: Body, path: str | os.PathLike, *, name: str | None = None) -
     p = os.fspath(path)
     if not p.lower().endswith(".json"):
         raise ValueError(f"path: body files are written as .json (TOML is read-only), got {p!r}")
+    data = body_to_dict(body, name=name)  # checked before the file is touched
     with open(p, "w", encoding="utf-8") as f:
-        json.dump(body_to_dict(body, name=name), f, indent=2)
+        json.dump(data, f, indent=2)
         f.write("\n")
 
 
