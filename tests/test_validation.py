@@ -16,6 +16,7 @@ I_UU = B.inertia(math.pi, math.pi)
 ORBIT = RigidOrbit(I_UU, [0.0, 100.0, 1.0])
 HL = Stage.move("HL", 0.25)
 DU = Stage.rest("DU", 0.1)
+DIVE = divecore.build_dive()
 
 
 def segment(**change):
@@ -142,6 +143,8 @@ CASES = [
     ("whole", lambda: divecore.build_dive(twists=10**12), ValueError, ["twists = 1000000000000", "[1, inf)"]),
     ("whole", lambda: divecore.build_dive(scan_points=4), ValueError, ["scan_points = 4", "[8, inf)"]),
     ("whole", lambda: divecore.run([HL], max_steps=0), ValueError, ["max_steps = 0", "[1,"]),
+    ("whole", lambda: divecore.model_summary().to_json(indent=10**18), ValueError, ["indent = ", "[0, 64]"]),
+    ("whole", lambda: DIVE.to_json(indent=-1), ValueError, ["indent = -1", "[0, 64]"]),
     # wrong types
     ("type", lambda: divecore.ellipk(None), TypeError, ["ellipk", "m must be a real number", "NoneType"]),
     ("type", lambda: divecore.ellipk(1j), TypeError, ["m must be a real number", "complex"]),
@@ -161,6 +164,13 @@ CASES = [
     # bodies by name or file
     ("body", lambda: divecore.resolve_body("nobody"), ValueError, ["'nobody'", "frohlich"]),
     ("body", lambda: divecore.load_body("body.yaml"), ValueError, ["must end in .json or .toml"]),
+    ("body", lambda: divecore.frohlich_from_parts(arm_gap=3e307), ValueError, ["arm_gap = 3e+307", "[-10, 10]"]),
+    ("body", lambda: divecore.frohlich_from_parts(arm_offset=nan), ValueError, ["arm_offset = nan"]),
+    ("body", lambda: divecore.combine([(1.0, [1e200, 0, 0], np.eye(3)), (1.0, [-1e200, 0, 0], np.eye(3))]), ValueError,
+     ["combine", "overflows"]),
+    ("type", lambda: divecore.frohlich_from_parts(leg_offset=1j), TypeError, ["leg_offset must be a real number"]),
+    ("type", lambda: divecore.body_to_dict(None), TypeError, ["body must be a divecore.Body", "NoneType"]),
+    ("type", lambda: divecore.save_body(B, "b.json", name=3), TypeError, ["name must be a string", "int"]),
 ]
 
 
