@@ -2,14 +2,20 @@
 more than 10^4 calls in all. Each call must return (with no NaN in what it returns) or raise
 ValueError, TypeError, divecore.IntegrationError or OSError; anything else, a crash or a hang
 fails. A watchdog ends the process with a traceback if one call runs past WATCHDOG seconds (a
-hang, not a speed test). Not in the default run: `python -m pytest -m fuzz` (README, .ci/run)."""
+hang, not a speed test), and memory is capped at MEMORY bytes so that a runaway allocation is a
+MemoryError that fails the test, not the machine running out. Not in the default run: `python -m pytest -m fuzz` (README, .ci/run)."""
 
 from __future__ import annotations
 
+import atexit
 import dataclasses
 import faulthandler
 import math
+import pathlib
+import resource
+import shutil
 import sys
+import tempfile
 
 import numpy as np
 import pytest
@@ -18,17 +24,21 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 import divecore
-from divecore import Body, RigidOrbit, Stage
+from divecore import Body, RigidOrbit, Stage, animation
 from divecore.__main__ import main as cli
 
 pytestmark = pytest.mark.fuzz
 
 WATCHDOG = 120.0
+MEMORY = 8 * 2**30
 EXAMPLES = 400  # per target: with the targets below, about 2 10^4 calls
 ALLOWED = (ValueError, TypeError, divecore.IntegrationError, OSError)
 CALLS = {"count": 0}
 
+TMP = pathlib.Path(tempfile.mkdtemp(prefix="divecore-fuzz-"))
+atexit.register(shutil.rmtree, TMP, True)
 BODY = Body.frohlich()
+DIVE = divecore.build_dive()
 I_UU = BODY.inertia(math.pi, math.pi)
 ORBIT = RigidOrbit(I_UU, [0.0, 100.0, 1.0])
 STAGES = [Stage.rest("UU", 0.1), Stage.move("LU", 0.2), Stage.rest("DU", 0.05), Stage.kick("HL"),
@@ -68,8 +78,20 @@ small = st.floats(0, 0.5)
 stage_lists = st.one_of(st.lists(st.sampled_from(STAGES), max_size=4),
                         st.just(STAGES[:6]), st.just([STAGES[2], STAGES[3]]))
 vec3 = st.one_of(st.lists(st.floats(-120, 120), min_size=3, max_size=3), st.just([0.0, 100.0, 0.0]))
+paths = st.one_of(st.sampled_from([TMP / "body.json", TMP / "body.toml", TMP / "no" / "body.json", TMP,
+                                   TMP / "f.png", TMP / "f.svg", TMP / "f.bmp", TMP / "e.txt"]),
+                  st.sampled_from(["/nonexistent/x.json", str(TMP / "body.json")]))
 axes = st.one_of(st.tuples(st.just("duration"), st.integers(-1, 5), st.lists(small, max_size=4)),
                  st.tuples(st.sampled_from(["l", "shape_time"]), st.lists(st.floats(-1, 200), max_size=3)))
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _memory_cap():
+    soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+    cap = MEMORY if hard == resource.RLIM_INFINITY else min(MEMORY, hard)
+    resource.setrlimit(resource.RLIMIT_AS, (cap, hard))
+    yield
+    resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
 
 
 def arg(plausible=None):
@@ -114,6 +136,8 @@ def check(fn, *args, **kwargs):
         result = fn(*args, **kwargs)
     except ALLOWED:
         return
+    except MemoryError:
+        raise AssertionError(f"{fn} needed more than {MEMORY} bytes for {args!r:.200} {kwargs!r:.200}") from None
     finally:
         faulthandler.cancel_dump_traceback_later()
     bad = [x for x in _numbers(result) if math.isnan(x)]
@@ -162,6 +186,8 @@ TARGETS = [
     ("Stage.rest_at", Stage.rest_at, [arg(st.lists(angles, max_size=3)), arg(small), arg(words)], {}),
     ("Stage.move_between", Stage.move_between,
      [arg(st.lists(angles, max_size=3)), arg(st.lists(angles, max_size=3)), arg(small), arg(words)], {}),
+    ("Stage.kick_between", Stage.kick_between,
+     [arg(st.lists(angles, max_size=3)), arg(st.lists(angles, max_size=3)), arg(words)], {}),
     ("Stage.with_duration", STAGES[1].with_duration, [arg(st.floats(-1, 10))], {}),
     ("Stage.shape", STAGES[1].shape, [arg(st.floats(-0.1, 0.3))], {}),
     ("run", divecore.run, [arg(stage_lists), arg(vec3)],
@@ -185,6 +211,15 @@ TARGETS = [
      {"realistic": arg(st.booleans()), "kick": arg(words), "l": arg(st.floats(-1, 200)),
       "shape_time": arg(st.floats(-0.1, 0.6)), "threads": arg(st.integers(-1, 4))}),
     ("model_summary", divecore.model_summary, [arg(words)], {}),
+    ("DiveResult.format", DIVE.format, [arg(words)], {}),
+    ("DiveResult.to_json", DIVE.to_json, [arg(st.integers(-2, 4))], {}),
+    ("frohlich_from_parts", divecore.frohlich_from_parts, [],
+     {k: arg(st.floats(-0.5, 0.5)) for k in ("leg_offset", "arm_offset", "shoulder_drop", "arm_gap")}),
+    ("body_to_dict", divecore.body_to_dict, [arg(st.just(BODY))], {"name": arg(words)}),
+    ("save_body", divecore.save_body, [arg(st.just(BODY)), arg(paths)], {"name": arg(words)}),
+    ("load_body", divecore.load_body, [arg(paths)], {}),
+    ("frame_times", animation.frame_times, [arg(st.floats(0, 3)), arg(st.floats(-1, 60)), arg(st.floats(-1, 4))], {}),
+    ("animation.pose", animation.pose, [arg(st.just(BODY)), arg(st.lists(angles, max_size=3))], {}),
     ("resolve_body", divecore.resolve_body, [arg(words)], {}),
     ("body_from_dict", divecore.body_from_dict, [arg(st.just(divecore.body_to_dict(BODY)))], {}),
     ("combine", divecore.combine, [arg(st.lists(st.tuples(floats, vec3, st.just(np.eye(3))), max_size=3))], {}),
@@ -205,12 +240,36 @@ BY_NAME = {t[0]: t[1:] for t in TARGETS}
 @FUZZ
 @given(data=st.data())
 def test_public_function(name, data):
-    fn, positional, keywords = BY_NAME[name]
+    draw_and_call(*BY_NAME[name], data)
+
+
+def draw_and_call(fn, positional, keywords, data):
     count = data.draw(st.integers(0, len(positional)), label="positional arguments")
     args = [data.draw(s, label=f"arg{k}") for k, s in enumerate(positional[:count])]
     names = data.draw(st.lists(st.sampled_from(sorted(keywords)), unique=True), label="keywords") if keywords else []
     kwargs = {k: data.draw(keywords[k], label=k) for k in names}
     check(fn, *args, **kwargs)
+
+
+SLOW_TARGETS = {"render": ("matplotlib", "divecore.figures", "render", lambda figures: (
+    [arg(st.sampled_from(sorted(figures.FIGURES))), arg(paths)],
+    {"dpi": arg(st.floats(-1, 40)), "samples": arg(st.integers(-1, 12)), "l": arg(st.floats(-1, 200)),
+     "somersaults": arg(st.floats(0, 3)), "twists": arg(st.integers(0, 6))})),
+    "body_from_yeadon": ("yeadon", "divecore.yeadon_body", "body_from_yeadon", lambda module: (
+        [arg(paths)], {"symmetric": arg(st.booleans()), "density_set": arg(words)}))}
+
+
+@pytest.mark.parametrize("name", sorted(SLOW_TARGETS))
+@settings(FUZZ, max_examples=30)
+@given(data=st.data())
+def test_slow_public_function(name, data):
+    # Figures draw for real (about a second each) and yeadon reads files: fewer examples.
+    needs, module_name, attribute, arguments = SLOW_TARGETS[name]
+    pytest.importorskip(needs)
+    import importlib
+
+    module = importlib.import_module(module_name)
+    draw_and_call(getattr(module, attribute), *arguments(module), data)
 
 
 tokens = st.one_of(
