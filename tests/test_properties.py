@@ -98,6 +98,32 @@ def test_random_rigid_bodies(moments, start, frame, angle):
     assert abs(orbit.solid_angle - rate.mean() * T) < 1e-8
 
 
+@SLOW
+@given(moments=inertias, start=directions, frame=directions, angle=st.floats(0, math.pi),
+       turns=st.floats(0.2, 2.0))
+def test_random_rigid_bodies_through_our_integrator(moments, start, frame, angle, turns):
+    # The same random rigid bodies as a one-coordinate divecore.Body (a trunk with the random tensor and
+    # a light point-like limb at its centre), integrated by divecore's own DOPRI5 in a rest stage.
+    axis = np.array(frame) / np.linalg.norm(frame)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    R = np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
+    trunk = divecore.Segment("trunk", 50.0, R @ np.diag(moments) @ R.T)
+    limb = divecore.Segment("limb", 1e-3, np.diag([2e-6, 2e-6, 1e-6]), parent=0, coordinate=0)
+    body = divecore.Body([trunk, limb], ["alpha"])
+    L0 = 10 * np.array(start) / np.linalg.norm(start)
+    orbit = divecore.RigidOrbit(body.inertia(0.0), L0)
+    if orbit.region == "separatrix" or orbit.parameter > 1 - 1e-4:
+        return  # the flow is unstable near the separatrix (test_rigid_orbit.py)
+    T = orbit.period if math.isfinite(orbit.period) else 1.0
+    numeric = divecore.run([Stage.rest_at([0.0], turns * T)], L0, body=body, rtol=1e-12, atol=1e-12)
+    exact = divecore.run([Stage.rest_at([0.0], turns * T)], L0, body=body, exact_rigid=True)
+    np.testing.assert_allclose(numeric.end, orbit(turns * T), atol=1e-8 * 10)
+    np.testing.assert_allclose(exact.end, orbit(turns * T), atol=1e-10 * 10)
+    # the orientations agree too (the same attitude, whichever way it was computed)
+    np.testing.assert_allclose(divecore.rotation_of(numeric.end_orientation),
+                               divecore.rotation_of(exact.end_orientation), atol=1e-7)
+
+
 rests = st.sampled_from(["UU", "DU", "UD", "DD"])
 
 
