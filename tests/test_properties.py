@@ -66,15 +66,20 @@ inertias = st.tuples(st.floats(0.3, 1.5), st.floats(0.1, 1.5), st.floats(0.05, 0
 directions = st.tuples(st.floats(-1, 1), st.floats(-1, 1), st.floats(-1, 1)).filter(lambda v: np.linalg.norm(v) > 0.1)
 
 
+def rotated(moments, frame, angle):
+    """The tensor diag(moments) turned by `angle` about the direction `frame` (Rodrigues)."""
+    axis = np.array(frame) / np.linalg.norm(frame)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    R = np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
+    return R @ np.diag(moments) @ R.T
+
+
 @SLOW
 @given(moments=inertias, start=directions, frame=directions, angle=st.floats(0, math.pi))
 def test_random_rigid_bodies(moments, start, frame, angle):
     from scipy.integrate import solve_ivp
 
-    axis = np.array(frame) / np.linalg.norm(frame)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    R = np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
-    I = R @ np.diag(moments) @ R.T
+    I = rotated(moments, frame, angle)
     L0 = 10 * np.array(start) / np.linalg.norm(start)
     orbit = divecore.RigidOrbit(I, L0)
     if orbit.region == "separatrix" or orbit.parameter > 1 - 1e-4 or orbit.parameter < 1e-6:
@@ -104,10 +109,7 @@ def test_random_rigid_bodies(moments, start, frame, angle):
 def test_random_rigid_bodies_through_our_integrator(moments, start, frame, angle, turns):
     # The same random rigid bodies as a one-coordinate divecore.Body (a trunk with the random tensor and
     # a light point-like limb at its centre), integrated by divecore's own DOPRI5 in a rest stage.
-    axis = np.array(frame) / np.linalg.norm(frame)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    R = np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
-    trunk = divecore.Segment("trunk", 50.0, R @ np.diag(moments) @ R.T)
+    trunk = divecore.Segment("trunk", 50.0, rotated(moments, frame, angle))
     limb = divecore.Segment("limb", 1e-3, np.diag([2e-6, 2e-6, 1e-6]), parent=0, coordinate=0)
     body = divecore.Body([trunk, limb], ["alpha"])
     L0 = 10 * np.array(start) / np.linalg.norm(start)
