@@ -42,6 +42,26 @@ struct RunOptions {
   bool exact_rigid = false;
 };
 
+namespace detail {
+
+/// Where the longitude is regularised: within this angle of the body z axis.
+inline constexpr double kPoleRadius = 1e-11;
+
+/// d lambda / dt of the longitude lambda = atan2(L_y, L_x) about the body z axis, the gauge of the
+/// area -l int L_z d lambda: (L x dL/dt)_z / (rho^2 + eps^2), rho^2 = L_x^2 + L_y^2, eps = kPoleRadius |L|.
+/// A path passing the pole at distance d sweeps pi in lambda within a time d / |dL/dt|; eps keeps
+/// that time above rounding (the integrator could not step through it otherwise) and takes
+/// pi (1 - d / sqrt(d^2 + eps^2)) off the sweep: below 1e-10 rad for d > 1.2e-6 |L|, while for d
+/// near eps which side the path passes, hence the half-turn of the gauge, is below any tolerance.
+/// That time, eps / |Omega|, stays above the rounding of t while a stage turns less than ~10^3 rad.
+inline double longitude_rate(const Eigen::Vector3d& L, const Eigen::Vector3d& Ldot) {
+  const double rho2 = L.x() * L.x() + L.y() * L.y();
+  const double eps2 = kPoleRadius * kPoleRadius * L.squaredNorm();
+  return rho2 > 0 ? (L.x() * Ldot.y() - L.y() * Ldot.x()) / (rho2 + eps2) : 0.0;
+}
+
+}  // namespace detail
+
 /// The right-hand side of one stage: dL/dt = L x Omega with Omega = I^-1 (L - A) (eq:eom),
 /// d/dt int Omega . L (eq:cab), the area rate F(L) . dL/dt = -l z dlambda/dt, the longitude
 /// rate dlambda/dt, and dq/dt of eq:eoo.
@@ -74,8 +94,7 @@ class StageDynamics {
     const Eigen::Vector3d Ldot = L.cross(omega);
     dy.segment<3>(motion::L) = Ldot;
     dy[motion::phase] = omega.dot(L);
-    const double rho2 = L.x() * L.x() + L.y() * L.y();
-    const double lambda_dot = rho2 > 0 ? (L.x() * Ldot.y() - L.y() * Ldot.x()) / rho2 : 0.0;
+    const double lambda_dot = detail::longitude_rate(L, Ldot);
     dy[motion::winding] = lambda_dot;
     dy[motion::area] = -l_ * L.z() * lambda_dot;
     dy.segment<4>(motion::q) = quaternion_rate(y.segment<4>(motion::q), omega);
@@ -129,25 +148,18 @@ inline void finish_summary(StageSummary& s, const Body& body, const Stage& stage
   }
 }
 
-/// Area and longitude increments along a path L(u), u in [0, 1], given dL/du: composite
-/// Gauss-Legendre with `panels` panels.
+/// Area and longitude increments along a path L(u), u in [0, 1], given dL/du: adaptive
+/// Gauss-Kronrod from `panels` panels to 1e-13 l^2 and 1e-13 rad, or 1e-13 of a panel's value
+/// (the rates peak where L passes near the body z axis, the gauge's pole).
 template <class Path>
 std::pair<double, double> area_and_winding(const Path& path, double l, int panels) {
-  static const GaussLegendre rule(12);
-  double area = 0, winding = 0;
-  for (int p = 0; p < panels; ++p) {
-    for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
-      const double u = (p + rule.nodes[k]) / panels;
-      const auto [L, Ldot] = path(u);
-      const double rho2 = L.x() * L.x() + L.y() * L.y();
-      if (rho2 == 0) continue;
-      const double lambda_dot = (L.x() * Ldot.y() - L.y() * Ldot.x()) / rho2;
-      const double w = rule.weights[k] / panels;
-      winding += w * lambda_dot;
-      area += w * (-l * L.z() * lambda_dot);
-    }
-  }
-  return {area, winding};
+  const auto rates = [&](double u) {
+    const auto [L, Ldot] = path(u);
+    const double lambda_dot = longitude_rate(L, Ldot);
+    return Eigen::Vector2d(-l * L.z() * lambda_dot, lambda_dot);
+  };
+  const Eigen::Vector2d sum = integrate_adaptive(rates, 0.0, 1.0, Eigen::Vector2d(1e-13 * l * l, 1e-13), 1e-13, panels);
+  return {sum[0], sum[1]};
 }
 
 /// Whether the exact solution represents the orbit well: at rest at a pole, or with 1 - m above

@@ -33,8 +33,7 @@ inline void scan_rate(const ScanState& y, const Eigen::Vector3d& omega, double l
   const Eigen::Vector3d Ldot = L.cross(omega);
   dy.head<3>() = Ldot;
   dy[3] = omega.dot(L);
-  const double rho2 = L.x() * L.x() + L.y() * L.y();
-  const double lambda_dot = rho2 > 0 ? (L.x() * Ldot.y() - L.y() * Ldot.x()) / rho2 : 0.0;
+  const double lambda_dot = longitude_rate(L, Ldot);
   dy[4] = -l * L.z() * lambda_dot;
   dy[5] = lambda_dot;
 }
