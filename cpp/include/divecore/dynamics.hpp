@@ -37,7 +37,7 @@ struct RunOptions {
   double atol = 1e-10;
   long max_steps = 1000000;  ///< most steps per stage
   /// Rest stages from the exact solution (RigidOrbit) instead of integration: L, E, the phases and
-  /// the orientation exactly; the area and the winding by Gauss-Legendre quadrature. Rests whose
+  /// the orientation exactly; the area and the winding by adaptive Gauss-Kronrod quadrature. Rests whose
   /// exact representation is ill-conditioned (near the separatrix or the body z axis) are integrated.
   bool exact_rigid = false;
 };
