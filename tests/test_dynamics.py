@@ -56,6 +56,25 @@ def test_exact_rigid_path_agrees_with_integration():
     assert b.rhs_calls < a.rhs_calls
 
 
+@pytest.mark.parametrize("code", ["DU", "UD", "UU"])
+def test_long_exact_rests_count_whole_periods_once(code):
+    # A rest over many periods: the exact path's area and twists (whole periods from one period's
+    # quadrature, then the remainder) against the integrator over 7.3 periods, and linear in the
+    # number of periods far beyond what could be integrated (the work does not grow with tau).
+    L0 = divecore.rotation_x(-0.3) @ [0, L, 0]
+    T = divecore.RigidOrbit(divecore.Body.frohlich().inertia(*Stage.rest(code, 1).start_shape), L0).period
+    numeric = divecore.run([Stage.rest(code, 7.3 * T)], L0, rtol=1e-12, atol=1e-12).stages[0]
+    exact = divecore.run([Stage.rest(code, 7.3 * T)], L0, exact_rigid=True).stages[0]
+    assert exact.area == pytest.approx(numeric.area, rel=1e-9, abs=1e-10 * L**2)
+    assert exact.twists == pytest.approx(numeric.twists, abs=1e-9)
+    assert exact.somersaults == pytest.approx(numeric.somersaults, abs=1e-9)
+    one = divecore.run([Stage.rest(code, T)], L0, exact_rigid=True).stages[0]
+    part = divecore.run([Stage.rest(code, 0.3 * T)], L0, exact_rigid=True).stages[0]
+    many = divecore.run([Stage.rest(code, 1e6 * T + 0.3 * T)], L0, exact_rigid=True).stages[0]
+    assert many.twists == pytest.approx(1e6 * one.twists + part.twists, rel=1e-9, abs=1e-6)
+    assert many.area == pytest.approx(1e6 * one.area + part.area, rel=1e-9)
+
+
 def test_summary_columns_are_consistent():
     run = divecore.run(paper_513xd())
     for s in run.stages:

@@ -229,14 +229,29 @@ StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector
     s.end = orbit(tau);
     s.energy = orbit.energy();
     s.dynamic_phase = 2 * orbit.energy() * tau / l;
+    // The rates are T-periodic: whole periods count once, so the work does not grow with tau.
     const double T = orbit.period();
-    const int panels = std::max(1, static_cast<int>(std::ceil(std::isfinite(T) ? 16 * tau / T : 64.0)));
-    const auto [area, winding] = detail::area_and_winding(
-        [&](double u) {
-          const Eigen::Vector3d L = orbit(u * tau);
-          return std::make_pair(L, Eigen::Vector3d(tau * L.cross(inverse * L)));
-        },
-        l, panels);
+    const auto over = [&](double span, int panels) {
+      return detail::area_and_winding(
+          [&](double u) {
+            const Eigen::Vector3d L = orbit(u * span);
+            return std::make_pair(L, Eigen::Vector3d(span * L.cross(inverse * L)));
+          },
+          l, panels);
+    };
+    const double periods = std::isfinite(T) ? std::floor(tau / T) : 0.0;
+    const double rest = tau - periods * T;
+    double area = 0, winding = 0;
+    if (periods > 0) {
+      const auto [a, w] = over(T, 16);
+      area = periods * a;
+      winding = periods * w;
+    }
+    if (rest > 0) {
+      const auto [a, w] = over(rest, std::max(1, static_cast<int>(std::ceil(std::isfinite(T) ? 16 * rest / T : 64.0))));
+      area += a;
+      winding += w;
+    }
     s.area = area;
     s.twists = winding / detail::two_pi;
     // Orientation by reconstruction: R(t) = P R_y(phi(t)) G(L(t)), P = R0 G(L0)^t, and
