@@ -1,8 +1,8 @@
 """Fuzzing the public Python API (issue #7): random types and values into every public function,
 more than 10^4 calls in all. Each call must return (with no NaN in what it returns) or raise
 ValueError, TypeError, divecore.IntegrationError or OSError; anything else, a crash or a hang
-fails. A watchdog ends the process with a traceback if one call runs past WATCHDOG seconds (a
-hang, not a speed test), and memory is capped at MEMORY bytes so that a runaway allocation is a
+fails. A watchdog ends the process if one call runs past WATCHDOG seconds (a hang, not a speed
+test), writing every thread's traceback to WATCHDOG_LOG (pytest captures stderr, so it would be lost), and memory is capped at MEMORY bytes so that a runaway allocation is a
 MemoryError that fails the test, not the machine running out. Not in the default run: `python -m pytest -m fuzz` (README, .ci/run)."""
 
 from __future__ import annotations
@@ -11,6 +11,7 @@ import atexit
 import dataclasses
 import faulthandler
 import math
+import os
 import pathlib
 import resource
 import shutil
@@ -31,6 +32,9 @@ pytestmark = pytest.mark.fuzz
 
 WATCHDOG = 120.0
 MEMORY = 8 * 2**30
+WATCHDOG_LOG = pathlib.Path(os.environ.get("DIVECORE_FUZZ_WATCHDOG_LOG",
+                                           pathlib.Path(tempfile.gettempdir()) / "divecore-fuzz-watchdog.log"))
+WATCH = {}
 EXAMPLES = 400  # per target: with the targets below, about 2 10^4 calls
 ALLOWED = (ValueError, TypeError, divecore.IntegrationError, OSError)
 CALLS = {"count": 0}
@@ -86,6 +90,22 @@ axes = st.one_of(st.tuples(st.just("duration"), st.integers(-1, 5), st.lists(sma
 
 
 @pytest.fixture(autouse=True, scope="module")
+def _watchdog_log():
+    with open(WATCHDOG_LOG, "w") as WATCH["file"]:
+        yield
+
+
+def watch(call):
+    """Arm the watchdog; the log first names the call, so a hang's log says which one."""
+    log = WATCH["file"]
+    log.seek(0)
+    log.truncate()
+    log.write(f"the call that was running: {call:.2000}\n")
+    log.flush()
+    faulthandler.dump_traceback_later(WATCHDOG, exit=True, file=log)
+
+
+@pytest.fixture(autouse=True, scope="module")
 def _memory_cap():
     soft, hard = resource.getrlimit(resource.RLIMIT_AS)
     cap = MEMORY if hard == resource.RLIM_INFINITY else min(MEMORY, hard)
@@ -131,7 +151,7 @@ def _numbers(value, depth=0):
 
 def check(fn, *args, **kwargs):
     CALLS["count"] += 1
-    faulthandler.dump_traceback_later(WATCHDOG, exit=True, file=sys.__stderr__)
+    watch(f"{fn!r}(*{args!r}, **{kwargs!r})")
     try:
         result = fn(*args, **kwargs)
     except ALLOWED:
@@ -286,7 +306,7 @@ tokens = st.one_of(
 @given(argv=st.lists(tokens, max_size=7))
 def test_command_line(argv, capsys):
     CALLS["count"] += 1
-    faulthandler.dump_traceback_later(WATCHDOG, exit=True, file=sys.__stderr__)
+    watch(f"divecore {argv!r}")
     try:
         status = cli(argv)
     except SystemExit as exit:  # argparse: usage errors (2), --help and --version (0)
