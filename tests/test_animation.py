@@ -36,6 +36,9 @@ def test_frame_times():
     assert np.allclose(np.diff(t[:-1]), 0.05)
     t = frame_times(0.93, fps=25, speed=1.0)
     assert len(t) == math.ceil(0.93 * 25) and t[-1] == 0.93 and np.all(np.diff(t) > 0)
+    # a frame interval longer than the dive (here one that overflows): the first and last frame only
+    np.testing.assert_array_equal(frame_times(1.0, fps=5e-324), [0.0, 1.0])
+    np.testing.assert_array_equal(frame_times(1.0, fps=0.5), [0.0, 1.0])
 
 
 @pytest.mark.parametrize("fps, speed", [(20, 1.0), (10, 0.5)])

@@ -41,7 +41,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from . import _core
+from . import _checks, _core
 from ._core import Body
 from .bodies import resolve_body
 from .body_figures import pose
@@ -82,16 +82,6 @@ MAX_SIZE = 4096
 MAX_FRAMES = 100_000
 
 
-def _positive(name: str, value) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} = {value!r} must be a positive number") from None
-    if not (math.isfinite(v) and v > 0):
-        raise ValueError(f"{name} = {value!r} must be a positive finite number")
-    return v
-
-
 def _size(size) -> tuple[int, int]:
     try:
         w, h = size
@@ -121,16 +111,16 @@ def _pil():
 def frame_times(total_time: float, fps: float = 25, speed: float = 1.0) -> np.ndarray:
     """The dive times of the frames: k speed / fps for k < N - 1 and T for the last, with
     N = max(2, ceil(T fps / speed)) frames."""
-    total = _positive("total_time", total_time)
-    fps = _positive("fps", fps)
-    speed = _positive("speed", speed)
+    total = _checks.positive("total_time", total_time)
+    fps = _checks.positive("fps", fps)
+    speed = _checks.positive("speed", speed)
     exact = total * fps / speed
     if not exact <= MAX_FRAMES:
         raise ValueError(f"the animation would have {exact:.3g} frames (total_time * fps / speed = {total:g} * {fps:g} / "
                          f"{speed:g}); at most {MAX_FRAMES}: lower fps or raise speed")
     n = max(2, math.ceil(exact - 1e-9))
-    t = np.arange(n, dtype=float) * (speed / fps)
-    t[-1] = total
+    # With n = 2 the frame interval speed / fps may exceed the dive (or overflow): only 0 and T.
+    t = np.append(np.arange(n - 1, dtype=float) * (speed / fps) if n > 2 else [0.0], total)
     return np.minimum(t, total)
 
 
@@ -325,8 +315,8 @@ def frames(dive_or_stages, fps: float = 25, speed: float = 1.0, size=(480, 480),
     Trajectory) as `Frame` (time, image, stage, code, somersaults, twists); see the module's
     docstring for what is drawn and when. `body` (default Frohlich's) must be the body the dive was
     built for; `l` defaults to the dive's (100 kg m^2/s for bare stages)."""
-    fps = _positive("fps", fps)
-    speed = _positive("speed", speed)
+    fps = _checks.positive("fps", fps)
+    speed = _checks.positive("speed", speed)
     size = _size(size)
     times = frame_times(_total_time(dive_or_stages), fps, speed)
     motion = _motion(dive_or_stages, times, body, l)
@@ -346,8 +336,8 @@ def animate(dive_or_stages, out, *, fps: float = 25, speed: float = 1.0, size=(4
     """Write the animation of `dive_or_stages` to `out` (.gif, .mp4 or .html, by suffix) and return
     its path. Real time for speed = 1; speed < 1 slows it down (the file lasts total_time / speed)."""
     suffix = _suffix(out)
-    fps = _positive("fps", fps)
-    speed = _positive("speed", speed)
+    fps = _checks.positive("fps", fps)
+    speed = _checks.positive("speed", speed)
     size = _size(size)
     writer = None
     if suffix == ".mp4":
