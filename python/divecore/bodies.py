@@ -251,6 +251,8 @@ class TruncatedCone(Solid):
         self.r1 = _positive("r1", r1, allow_zero=True)
         if self.r0 == 0 and self.r1 == 0:
             raise ValueError("r0, r1: at least one radius must be positive")
+        if not 0 < self._s < math.inf:
+            raise ValueError(f"r0, r1 = {self.r0:g}, {self.r1:g}: r0^2 + r0 r1 + r1^2 underflows or overflows")
         self.length = _positive("length", length)
         super().__init__(**kw)
 

@@ -46,6 +46,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from . import _checks
 from ._core import Body
 from ._plotting import FORMATS, SHAPES, _add_3d, _figure
 from .bodies import resolve_body
@@ -85,7 +86,7 @@ def _shape(shape) -> tuple[str, tuple[float, float]]:
         if shape not in SHAPES:
             raise ValueError(f"shape {shape!r} is not one of {', '.join(SHAPES)} (or give (alpha_l, alpha_r))")
         return shape, SHAPES[shape]
-    al, ar = (float(a) for a in shape)
+    al, ar = (float(a) for a in _checks.array("shape", shape, (2,)))
     return f"({al:.3g}, {ar:.3g})", (al, ar)
 
 
