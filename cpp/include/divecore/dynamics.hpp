@@ -231,24 +231,24 @@ StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector
     s.dynamic_phase = 2 * orbit.energy() * tau / l;
     // The rates are T-periodic: whole periods count once, so the work does not grow with tau.
     const double T = orbit.period();
-    const auto over = [&](double span, int panels) {
+    const auto over = [&](double span) {  // [0, span], 16 panels per period
       return detail::area_and_winding(
           [&](double u) {
             const Eigen::Vector3d L = orbit(u * span);
             return std::make_pair(L, Eigen::Vector3d(span * L.cross(inverse * L)));
           },
-          l, panels);
+          l, std::max(1, static_cast<int>(std::ceil(std::isfinite(T) ? 16 * span / T : 64.0))));
     };
     const double periods = std::isfinite(T) ? std::floor(tau / T) : 0.0;
-    const double rest = tau - periods * T;
+    const double remainder = tau - periods * T;
     double area = 0, winding = 0;
     if (periods > 0) {
-      const auto [a, w] = over(T, 16);
+      const auto [a, w] = over(T);
       area = periods * a;
       winding = periods * w;
     }
-    if (rest > 0) {
-      const auto [a, w] = over(rest, std::max(1, static_cast<int>(std::ceil(std::isfinite(T) ? 16 * rest / T : 64.0))));
+    if (remainder > 0) {
+      const auto [a, w] = over(remainder);
       area += a;
       winding += w;
     }
