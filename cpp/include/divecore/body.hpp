@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "constants.hpp"
 #include "precondition.hpp"
 #include "rotation.hpp"
 #include "segment.hpp"
@@ -36,7 +37,7 @@ struct Pose {
 /// (the paper's arms go from down, 0, to up, pi).
 struct ShapeRange {
   double lower = 0;
-  double upper = 3.14159265358979323846;
+  double upper = pi;
 };
 
 /// A coupled-rigid-body model (sec:model). Segments form a tree rooted at the reference segment

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "body.hpp"
+#include "constants.hpp"
 #include "dynamics.hpp"
 #include "elliptic.hpp"
 #include "optimize.hpp"
@@ -59,24 +60,6 @@ inline double energy_after_move(const Body& body, const Stage& move, const Eigen
   return s.end_energy;
 }
 
-/// The global maximum over one period of f on [0, T): scan, then refine the best samples.
-template <class F>
-std::pair<double, double> global_maximum(F&& f, double T, int points) {
-  std::vector<double> values(points);
-  for (int k = 0; k < points; ++k) values[k] = f(T * k / points);
-  double best_t = 0, best = -std::numeric_limits<double>::infinity();
-  for (int k = 0; k < points; ++k) {
-    const double prev = values[(k + points - 1) % points], next = values[(k + 1) % points];
-    if (values[k] >= prev && values[k] >= next) {  // a local maximum of the samples: refine it
-      const auto [t, v] = minimize([&](double t) { return -f(t); }, T * (k - 1.0) / points, T * (k + 1.0) / points,
-                                   1e-10 * T);
-      if (-v > best) best = -v, best_t = t;
-    }
-  }
-  best_t = std::fmod(best_t + T, T);
-  return {best_t, best};
-}
-
 inline std::string seconds(double t) {
   std::ostringstream os;
   os.precision(3);
@@ -120,7 +103,7 @@ inline void check_dive(const char* fn, Dive& dive, const Body& body) {
   const double l = request.l;
   const StageSummary& last = dive.summary.stages.back();
   const double pure_energy = energy(body.inertia(arm_path("UU").from), Eigen::Vector3d(0, l, 0));
-  const double held = pure_energy * last.duration / (3.14159265358979323846 * l);  // eq:slowkickphi's rest
+  const double held = pure_energy * last.duration / (pi * l);  // eq:slowkickphi's rest
   const double construction_error = std::abs(dive.summary.somersaults - last.somersaults + held - request.somersaults);
   dive.somersault_error = std::abs(dive.summary.somersaults - request.somersaults);
   dive.return_error = (last.start - Eigen::Vector3d(0, l, 0)).norm() / l;
@@ -148,7 +131,7 @@ inline void check_dive(const char* fn, Dive& dive, const Body& body) {
 inline double pure_somersault_time(const Body& body, const DiveRequest& request, double middle_somersaults) {
   const double l = request.l;
   const double e1 = energy(body.inertia(arm_path("UU").from), Eigen::Vector3d(0, l, 0));
-  const double tau1 = l * 2 * 3.14159265358979323846 * (request.somersaults - middle_somersaults) / (4 * e1);
+  const double tau1 = l * two_pi * (request.somersaults - middle_somersaults) / (4 * e1);
   if (tau1 < 0) {
     std::ostringstream why;
     why.precision(3);
@@ -230,7 +213,7 @@ class Construction {
     const int j = first + request.twists - fewest;
     // Each further j adds one period of the middle orbit: eq:mont's 2 E T / l - S per period.
     const double per_period = (2 * middle_orbit.energy() * middle_orbit.period() / middle_orbit.momentum() -
-                               middle_orbit.solid_angle()) / (2 * 3.14159265358979323846);
+                               middle_orbit.solid_angle()) / two_pi;
     dive_.tau1 = pure_somersault_time(body_, request, shortest.somersaults + (j - first) * per_period);
     dive_.stages = build(j, dive_.tau1);
     const double middle = dive_.stages[dive_.stages.size() / 2].duration();

@@ -3,6 +3,7 @@
 
 #include "abduction.hpp"
 #include "body.hpp"
+#include "constants.hpp"
 #include "construction.hpp"
 #include "dynamics.hpp"
 #include "elliptic.hpp"

@@ -12,6 +12,7 @@
 
 #include "abduction.hpp"
 #include "body.hpp"
+#include "constants.hpp"
 #include "kick.hpp"
 #include "ode_integrate.hpp"
 #include "orientation.hpp"
@@ -111,7 +112,7 @@ class StageDynamics {
 
 namespace detail {
 
-inline constexpr double two_pi = 6.283185307179586476925;
+using divecore::two_pi;
 
 inline MotionState start_state(const Eigen::Vector3d& L, const Eigen::Vector4d& q) {
   MotionState y = MotionState::Zero();

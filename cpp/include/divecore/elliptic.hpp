@@ -23,15 +23,15 @@
 #include <cmath>
 #include <limits>
 
+#include "divecore/constants.hpp"
 #include "divecore/precondition.hpp"
 
 namespace divecore {
 
 namespace detail {
 
-inline constexpr double pi = 3.141592653589793116;          // nearest double to pi
-inline constexpr double pi_lo = 1.2246467991473531772e-16;  // pi - pi_hi
-inline constexpr double half_pi = 1.5707963267948966192;
+using divecore::half_pi;
+using divecore::pi;
 
 /// Relative AGM gap below which one more arithmetic mean is correctly rounded:
 /// gap(n+1) ~ gap(n)^2 / 8, and (2^-26)^2 / 8 = 2^-55 < eps / 4.

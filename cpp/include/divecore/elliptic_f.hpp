@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "constants.hpp"
 #include "elliptic.hpp"
 #include "precondition.hpp"
 
@@ -50,7 +51,6 @@ inline double ellipf(double phi, double m) {
   detail::require_finite("ellipf", "phi", phi);
   detail::require_finite("ellipf", "m", m);
   detail::require_in(m >= 0 && m < 1, "ellipf", "m", m, "[0, 1)");
-  const double pi = 3.14159265358979323846;
   const double j = std::nearbyint(phi / pi);
   const double r = phi - j * pi;
   const double s = std::sin(r), c = std::cos(r);

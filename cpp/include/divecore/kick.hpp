@@ -7,6 +7,7 @@
 #include <string>
 
 #include "body.hpp"
+#include "constants.hpp"
 #include "precondition.hpp"
 #include "quadrature.hpp"
 #include "rotation.hpp"
@@ -49,7 +50,6 @@ struct ArmPath {
 };
 
 inline ArmPath arm_path(const std::string& code) {
-  constexpr double pi = 3.14159265358979323846;
   ArmPath path{Shape(2), Shape(2)};
   const bool valid = code.size() == 2 && code.find_first_not_of("UDHL") == std::string::npos;
   DIVECORE_REQUIRE(valid, "arm_path", "arm code '" + code + "' is not two letters of U, D, H, L (left arm first)");

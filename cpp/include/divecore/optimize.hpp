@@ -1,9 +1,10 @@
-/// @file optimize.hpp One-dimensional minimisation (Brent) and root bracketing for the dive constructions.
+/// @file optimize.hpp One-dimensional minimisation (Brent), root finding and the global maximum over a period.
 #pragma once
 
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <vector>
 
 #include "precondition.hpp"
 
@@ -81,6 +82,24 @@ double find_root(G&& g, double a, double b, double tolerance, int max_iterations
     }
   }
   return std::abs(ga) < std::abs(gb) ? a : b;
+}
+
+/// The global maximum over one period of f on [0, T): scan, then refine the best samples.
+template <class F>
+std::pair<double, double> global_maximum(F&& f, double T, int points) {
+  std::vector<double> values(points);
+  for (int k = 0; k < points; ++k) values[k] = f(T * k / points);
+  double best_t = 0, best = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < points; ++k) {
+    const double prev = values[(k + points - 1) % points], next = values[(k + 1) % points];
+    if (values[k] >= prev && values[k] >= next) {  // a local maximum of the samples: refine it
+      const auto [t, v] = minimize([&](double t) { return -f(t); }, T * (k - 1.0) / points, T * (k + 1.0) / points,
+                                   1e-10 * T);
+      if (-v > best) best = -v, best_t = t;
+    }
+  }
+  best_t = std::fmod(best_t + T, T);
+  return {best_t, best};
 }
 
 }  // namespace divecore::detail

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "constants.hpp"
 #include "precondition.hpp"
 
 namespace divecore {
@@ -60,7 +61,7 @@ inline Eigen::Matrix3d somersault_gauge(const Eigen::Vector3d& L) {
   DIVECORE_REQUIRE(rho > 0, "somersault_gauge",
                    "L = " + detail::format_vector(L) + " lies on the body z axis, where the gauge is singular");
   const double lambda = std::atan2(L.y(), L.x()), theta = std::atan2(L.z(), rho);
-  const Eigen::Matrix3d rz = Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d rz = Eigen::AngleAxisd(half_pi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return rz * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()).toRotationMatrix() *
          Eigen::AngleAxisd(-lambda, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "constants.hpp"
 #include "precondition.hpp"
 
 namespace divecore {
@@ -18,7 +19,6 @@ struct GaussLegendre {
 
   explicit GaussLegendre(int n) : nodes(n), weights(n) {
     DIVECORE_REQUIRE(n >= 1, "GaussLegendre", "n must be at least 1");
-    const double pi = 3.14159265358979323846;
     for (int i = 0; i < (n + 1) / 2; ++i) {
       double x = std::cos(pi * (i + 0.75) / (n + 0.5));
       double derivative = 1;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "constants.hpp"
 #include "elliptic.hpp"
 #include "elliptic_f.hpp"
 #include "precondition.hpp"
@@ -219,7 +220,7 @@ class RigidOrbit {
     const double nu = -jx * (jy - jz) / (jz * (jx - jy));
     const double swapped = 4 * std::sqrt(jy / (jx * jz * (jx - jy) * below_z_)) *
                            ((jz - jx) * ellippi(nu, parameter_) + jz * above_x_ * ellipk(parameter_));
-    return swapped + 2 * 3.14159265358979323846;
+    return swapped + two_pi;
   }
 
  private:
