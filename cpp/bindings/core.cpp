@@ -141,6 +141,26 @@ PYBIND11_MODULE(_core, m) {
         });
         return out;
       }, "Centre-of-mass vectors C_i of every segment (eq:Cb); returns (..., segments, 3).")
+      .def("pose", [](const divecore::Body& body, py::args args) {
+        require_arity(body, args.size(), 1, "pose");
+        const Broadcast b = broadcast("pose", shape_arguments(body, args));
+        const py::ssize_t segments = static_cast<py::ssize_t>(body.segments().size());
+        Array rotations = b.output({segments, 3, 3}), centres = b.output({segments, 3});
+        double *r = rotations.mutable_data(), *c = centres.mutable_data();
+        const int dims = body.shape_dimension();
+        each(b.size, [&](py::ssize_t i) {
+          const divecore::Pose p = body.pose(shape_at(b, 0, dims, i));
+          for (py::ssize_t k = 0; k < segments; ++k) {
+            const py::ssize_t at = i * segments + k;
+            Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r + 9 * at) = p.rotation[k];
+            Eigen::Map<Eigen::Vector3d>(c + 3 * at) = p.centre[k];
+          }
+        });
+        return py::make_tuple(rotations, centres);
+      }, "(R, C): every segment's rotation R_i into the body frame, composed along the tree (R_b = 1), "
+         "(..., segments, 3, 3), and its centre of mass C_i (eq:Cb), (..., segments, 3). A point x of segment i "
+         "(in its own frame) is at C_i + R_i x; the joint condition eq:jointcond holds: C_p + R_p J~_p^i = "
+         "C_i + R_i J~_i^p.")
       .def("principal", [](const divecore::Body& body, py::args args) {
         require_arity(body, args.size(), 1, "principal");
         const Broadcast b = broadcast("principal", shape_arguments(body, args));
@@ -203,6 +223,11 @@ PYBIND11_MODULE(_core, m) {
     return py::make_tuple(a.rotation, a.moments);
   }, "inertia"_a, "(R_p, J): J = R_p^t I R_p diagonal and descending, det R_p = 1 (eq:J).");
   m.def("rotation_x", &divecore::rotation_x, "angle"_a, "R_x(angle).");
+  m.def("arm_path", [](const std::string& code) {
+    const divecore::ArmPath path = divecore::arm_path(code);
+    return py::make_tuple(Eigen::Vector2d(path.from), Eigen::Vector2d(path.to));
+  }, "code"_a, "(start, end) shapes (alpha_l, alpha_r) of the arm code, left letter first: U up (pi), D down (0) "
+     "at rest; H raised (0 -> pi), L lowered (pi -> 0). A rest code has start = end.");
 
   // --- rigid body ---------------------------------------------------------------------------
   m.def("energy", [](const Eigen::Matrix3d& inertia, const Eigen::Vector3d& L) { return divecore::energy(inertia, L); },
