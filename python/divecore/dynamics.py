@@ -11,7 +11,10 @@ from . import _checks, _core
 from ._core import Body, SequenceSummary, Stage
 from .bodies import resolve_body
 
-__all__ = ["Trajectory", "run", "trajectory"]
+__all__ = ["MAX_SAMPLES", "Trajectory", "run", "trajectory"]
+
+#: the most samples `trajectory` takes (about 1 GB of output)
+MAX_SAMPLES = 10**7
 
 
 def _stages(stages) -> list[Stage]:
@@ -109,11 +112,13 @@ def trajectory(
     rtol, atol, max_steps = _options(rtol, atol, max_steps)
     body, L0, q0 = _start(body, L0, l, orientation)
     if times is None:
-        samples = _checks.whole("samples", samples, 2)
+        samples = _checks.whole("samples", samples, 2, MAX_SAMPLES)
         total = sum(s.duration for s in stages)
         times = np.linspace(0.0, total, samples)
     times = _checks.array("times", times)
     if times.ndim != 1:
         raise ValueError(f"times must be one-dimensional, got shape {times.shape}")
+    if times.size > MAX_SAMPLES:
+        raise ValueError(f"times has {times.size} samples, more than MAX_SAMPLES = {MAX_SAMPLES}")
     data = _core._sample_sequence(body, stages, L0, q0, times.tolist(), rtol, atol, max_steps)
     return Trajectory(**data)
