@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pathlib
 
-from divecore import figures
+from divecore import plots
 
 HERE = pathlib.Path(__file__).resolve().parent / "figures"
 SHOWN = ["Lsphereall", "E5slow", "E7slow", "E5tk", "Lqfullcurve", "areas", "model", "9stage"]
@@ -18,11 +18,11 @@ def main() -> None:
     HERE.mkdir(exist_ok=True)
     for name in SHOWN:
         path = HERE / f"{name}.png"
-        figures.render(name, path, dpi=72)
+        plots.render(name, path, dpi=72)
         print(f"wrote {path.relative_to(HERE.parent.parent)}")
     # A frame of the 513XD's animation, in the middle of stage 5 (the fast twist).
     import divecore
-    from divecore import animation
+    from divecore.plots import animation
 
     dive = divecore.dive_from_code("513XD")
     middle = sum(s.duration for s in dive.stages[:4]) + dive.stages[4].duration / 2

@@ -15,7 +15,7 @@ from PIL import Image  # noqa: E402
 
 import divecore  # noqa: E402
 from divecore import Stage  # noqa: E402
-from divecore.animation import animate, frame_times, frames  # noqa: E402
+from divecore.plots.animation import animate, frame_times, frames  # noqa: E402
 
 SIZE = (96, 96)
 

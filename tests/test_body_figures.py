@@ -10,10 +10,13 @@ import pytest
 pytest.importorskip("matplotlib")
 
 import divecore  # noqa: E402
-from divecore import body_figures  # noqa: E402
+from divecore import plots  # noqa: E402
+from divecore.body import geometry  # noqa: E402
+from divecore.plots import body as body_plots  # noqa: E402
 
 PI = math.pi
 SHAPES = {"UU": (PI, PI), "DU": (0.0, PI), "UD": (PI, 0.0), "DD": (0.0, 0.0)}
+BODY_FIGURES = ["model", "equilibria", "fastkicks", "5stage", "9stage"]
 
 
 @pytest.fixture(scope="module")
@@ -23,7 +26,7 @@ def body():
 
 @pytest.fixture(scope="module")
 def figs():
-    return {name: f() for name, f in body_figures.BODY_FIGURES.items()}
+    return {name: plots.FIGURES[name].draw() for name in BODY_FIGURES}
 
 
 def _assert_not_uniform(fig):
@@ -49,7 +52,8 @@ def _poses(name, data):
 
 
 def test_registry():
-    assert list(body_figures.BODY_FIGURES) == ["model", "equilibria", "fastkicks", "5stage", "9stage"]
+    drawn = [body_plots.model, body_plots.equilibria, body_plots.fastkicks, body_plots.five_stage, body_plots.nine_stage]
+    assert [plots.FIGURES[name].draw for name in BODY_FIGURES] == drawn
 
 
 @pytest.mark.parametrize("name", ["model", "equilibria", "fastkicks", "5stage", "9stage"])
@@ -106,7 +110,7 @@ def test_front_view_ellipses_are_at_the_centres(figs, body):
 
 def test_semi_axes_reproduce_the_moments(body):
     for s in body.segments:
-        a = body_figures.semi_axes(s)
+        a = geometry.semi_axes(s)
         I = s.mass / 5.0 * np.array([a[1] ** 2 + a[2] ** 2, a[0] ** 2 + a[2] ** 2, a[0] ** 2 + a[1] ** 2])  # noqa: E741
         np.testing.assert_allclose(I, np.diag(s.inertia), rtol=1e-12)
 
@@ -135,7 +139,7 @@ def test_equilibria_axes(figs, body):
     np.testing.assert_allclose(data["moments"], J, rtol=1e-12)
     assert data["moments"][0] > data["moments"][1] > data["moments"][2]
     # another shape: the axes are the eigenvectors of I
-    d = body_figures.equilibria("DU").divecore_data
+    d = body_plots.equilibria("DU").divecore_data
     I = body.inertia(0.0, PI)  # noqa: E741
     for e, Jk in zip(d["axes"], d["moments"]):
         np.testing.assert_allclose(I @ e, Jk * e, atol=1e-12)
@@ -179,14 +183,70 @@ def test_strips(figs, name, shapes, moves):
 
 def test_strip_rejects_an_impossible_move():
     with pytest.raises(ValueError, match="starts from"):
-        body_figures.strip(("LU", "LU"))
+        body_plots.strip(("LU", "LU"))
 
 
 def test_render(tmp_path):
     path = tmp_path / "5stage.svg"
-    body_figures.render("5stage", path)
+    plots.render("5stage", path)
     assert path.stat().st_size > 1000
     with pytest.raises(ValueError):
-        body_figures.render("nope", tmp_path / "x.png")
+        plots.render("nope", tmp_path / "x.png")
     with pytest.raises(ValueError):
-        body_figures.render("5stage", tmp_path / "x.jpg")
+        plots.render("5stage", tmp_path / "x.jpg")
+
+
+@pytest.fixture(scope="module")
+def arm_chain():
+    """A trunk, an upper arm on the shoulder and a forearm on the elbow: a tree three levels deep,
+    where the forearm's rotation is the elbow's composed with the shoulder's."""
+    frohlich = divecore.Body.frohlich()
+    trunk = frohlich.segments[0]
+    upper = divecore.Segment("upper_arm", 2.5, np.diag([0.02, 0.02, 0.003]), parent=0,
+                             joint_on_parent=[0.0, 0.2, 0.52], joint_on_self=[0.0, 0.0, 0.15],
+                             axis=[1.0, 0.0, 0.0], direction=1.0, coordinate=0)
+    fore = divecore.Segment("forearm", 1.6, np.diag([0.01, 0.01, 0.0015]), parent=1,
+                            joint_on_parent=[0.0, 0.0, -0.15], joint_on_self=[0.0, 0.0, 0.13],
+                            axis=[0.0, 1.0, 0.0], direction=1.0, coordinate=1)
+    return divecore.Body([trunk, upper, fore], ["shoulder", "elbow"])
+
+
+def _assert_joints_hold(g):
+    for j in g["joints"]:
+        np.testing.assert_allclose(j["from_self"], j["from_parent"], rtol=0, atol=1e-12)
+
+
+def test_three_level_body_is_drawn_composed_along_the_tree(arm_chain):
+    g = geometry.pose(arm_chain, (1.0, 1.0))
+    R = g["rotations"]
+    # the forearm turns with the shoulder and then about its own elbow axis
+    np.testing.assert_allclose(R[2], R[1] @ divecore.rotation_of([math.cos(0.5), 0.0, math.sin(0.5), 0.0]), atol=1e-14)
+    _assert_joints_hold(g)
+    assert len(g["joints"]) == 2
+    np.testing.assert_allclose(g["centres"], arm_chain.centres(1.0, 1.0), atol=1e-15)
+    # the rotation of the child alone (the old drawing) would miss the elbow by a visible distance
+    s = arm_chain.segments[2]
+    alone = divecore.rotation_of([math.cos(0.5), 0.0, math.sin(0.5), 0.0])
+    miss = g["centres"][2] + alone @ np.asarray(s.joint_on_self) - g["joints"][1]["from_parent"]
+    assert np.linalg.norm(miss) > 0.05
+
+
+@pytest.mark.parametrize("shape", ["DU", (0.3, 2.2), (2.9, 0.4)])
+def test_three_level_body_in_every_drawing(arm_chain, shape):
+    data = body_plots.model(shape, body=arm_chain).divecore_data
+    _assert_joints_hold(data["pose"])
+    for start, vector, child, side in data["joint_arrows"]:
+        joint = data["pose"]["joints"][child - 1]["from_self"]
+        np.testing.assert_allclose(start + vector, joint, rtol=0, atol=1e-12)
+    _assert_joints_hold(body_plots.equilibria(shape, body=arm_chain).divecore_data["pose"])
+
+
+def test_three_level_body_in_the_animation(arm_chain):
+    pytest.importorskip("PIL")
+    from divecore.plots import animation
+
+    stages = [divecore.Stage.rest_at([0.0, 0.0], 0.05), divecore.Stage.move_between([0.0, 0.0], [2.0, 1.5], 0.1)]
+    frames = list(animation.frames(stages, fps=20, size=(64, 64), body=arm_chain))
+    assert len(frames) >= 3
+    for shape in ((0.0, 0.0), (2.0, 1.5)):
+        _assert_joints_hold(geometry.pose(arm_chain, shape))

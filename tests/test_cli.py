@@ -16,7 +16,7 @@ import pytest
 
 import divecore
 import divecore.dives
-from divecore.__main__ import main
+from divecore.cli import main
 
 SHAPES_9 = ["UU", "LU", "DU", "HL", "UD", "LH", "DU", "HU", "UU"]
 SHAPES_5 = ["UU", "LU", "DU", "HU", "UU"]

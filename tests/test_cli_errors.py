@@ -5,7 +5,7 @@ import json
 
 import pytest
 
-from divecore.__main__ import main
+from divecore.cli import main
 
 BAD = [
     # usage: unknown commands, choices, numbers that are not numbers or not positive

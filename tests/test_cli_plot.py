@@ -4,14 +4,14 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from divecore import figures  # noqa: E402
-from divecore.__main__ import main  # noqa: E402
+from divecore import plots  # noqa: E402
+from divecore.cli import main  # noqa: E402
 
 
 def test_list(capsys):
     assert main(["plot", "--list"]) == 0
     out = capsys.readouterr().out
-    for name in figures.FIGURES:
+    for name in plots.FIGURES:
         assert name in out
 
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import divecore
-from divecore.__main__ import main
+from divecore.cli import main
 
 
 def test_scan_writes_csv(tmp_path, capsys):

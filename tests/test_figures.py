@@ -11,7 +11,11 @@ import pytest
 pytest.importorskip("matplotlib")
 
 import divecore  # noqa: E402
-from divecore import figures, kick_model  # noqa: E402
+from divecore import kick_model, plots  # noqa: E402
+from divecore.plots import dive as dive_figures  # noqa: E402
+from divecore.plots import kicks as kick_figures  # noqa: E402
+from divecore.plots import rigid as rigid_figures  # noqa: E402
+from divecore.plots import sphere  # noqa: E402
 
 L = 100.0
 
@@ -42,9 +46,9 @@ def _assert_not_uniform(fig):
 _SMALL = {"samples": 200}
 
 
-@pytest.mark.parametrize("name", sorted(figures.FIGURES))
+@pytest.mark.parametrize("name", sorted(plots.FIGURES))
 def test_every_figure_renders_headless(name):
-    fig = figures.FIGURES[name](**_SMALL)
+    fig = plots.FIGURES[name].draw(**_SMALL)
     from matplotlib.figure import Figure
 
     assert isinstance(fig, Figure)
@@ -58,28 +62,28 @@ def test_every_figure_renders_headless(name):
 
 
 def test_registry_and_render(tmp_path):
-    assert {"E5tk", "E5slow", "E7slow", "Lqfullcurve", "Lsphereall", "areas", "sphereY"} <= set(figures.FIGURES)
+    assert {"E5tk", "E5slow", "E7slow", "Lqfullcurve", "Lsphereall", "areas", "sphereY"} <= set(plots.FIGURES)
     for suffix, magic in (("png", b"\x89PNG"), ("pdf", b"%PDF"), ("svg", b"<?xml")):
         path = tmp_path / f"E5tk.{suffix}"
-        figures.render("E5tk", path, samples=101)
+        plots.render("E5tk", path, samples=101)
         assert path.read_bytes().startswith(magic)
     with pytest.raises(ValueError, match="format"):
-        figures.render("E5tk", tmp_path / "x.jpg")
+        plots.render("E5tk", tmp_path / "x.jpg")
     with pytest.raises(ValueError, match="not one of"):
-        figures.render("nope", tmp_path / "x.png")
+        plots.render("nope", tmp_path / "x.png")
 
 
 def test_missing_matplotlib_message(monkeypatch):
     monkeypatch.setitem(sys.modules, "matplotlib.figure", None)
     with pytest.raises(ImportError, match=r"pip install 'divecore\[plot\]'"):
-        figures.E5tk()
+        kick_figures.E5tk()
 
 
 # --------------------------------------------------------------------------------------------------
 
 
 def test_E5tk_data():
-    fig = figures.E5tk(l=L)
+    fig = kick_figures.E5tk(l=L)
     ax = fig.axes[0]
     hu, hl = ax.lines[0].get_xydata(), ax.lines[1].get_xydata()
     np.testing.assert_allclose(hu[:, 1], kick_model.kick_timing_curve(hu[:, 0], "HU", L), rtol=1e-13)
@@ -97,12 +101,12 @@ def test_E5tk_data():
     assert top == pytest.approx(L**2 / (2 * Isy), rel=1e-9)
     assert hu[:, 1].min() < top  # the HU curve enters the wobbling region near tau_3 = 0 mod T_3
     # scaling: energies go as l^2
-    other = figures.E5tk(l=137.0, kicks="HU").axes[0].lines[0].get_ydata()
+    other = kick_figures.E5tk(l=137.0, kicks="HU").axes[0].lines[0].get_ydata()
     assert other.max() / 137.0**2 == pytest.approx(hu[:, 1].max() / L**2, rel=1e-12)
 
 
 def test_E5slow_marks_the_maximum(dive):
-    ax = figures.E5slow(dive, samples=121).axes[0]
+    ax = dive_figures.E5slow(dive, samples=121).axes[0]
     curve = ax.lines[0].get_xydata()
     assert curve[0, 0] == 0.0 and curve[-1, 0] == pytest.approx(dive.period3)
     np.testing.assert_allclose(ax.lines[2].get_xydata(), [[dive.tau3, dive.energy5]], rtol=1e-14)
@@ -117,7 +121,7 @@ def test_E5slow_marks_the_maximum(dive):
 
 
 def test_E7slow_marks_the_minimum(dive):
-    ax = figures.E7slow(dive, samples=121).axes[0]
+    ax = dive_figures.E7slow(dive, samples=121).axes[0]
     curve = ax.lines[0].get_xydata()
     frac = dive.tau5 - dive.whole_periods5 * dive.period5
     (x, y), = ax.lines[2].get_xydata()
@@ -131,7 +135,7 @@ def test_E7slow_marks_the_minimum(dive):
 
 
 def test_Lqfullcurve_is_the_trajectory(dive):
-    fig = figures.Lqfullcurve(dive, samples=700)
+    fig = dive_figures.Lqfullcurve(dive, samples=700)
     axL, axq = fig.axes[:2]
     path = divecore.trajectory(dive.stages, samples=700)
     for i in range(3):
@@ -144,12 +148,12 @@ def test_Lqfullcurve_is_the_trajectory(dive):
 
 
 def test_Lsphereall_mercator_and_area(dive):
-    fig = figures.Lsphereall(dive, samples=4000)
+    fig = dive_figures.Lsphereall(dive, samples=4000)
     ax3, ax = fig.axes[0], fig.axes[1]
     lon, lat = ax.lines[0].get_xdata(), ax.lines[0].get_ydata()
     x, y, z = ax3.lines[0].get_data_3d()
     np.testing.assert_allclose(np.sqrt(x**2 + y**2 + z**2), dive.l, rtol=1e-7)  # on the L-sphere
-    elon, elat = figures.mercator(np.column_stack([x, y, z]))
+    elon, elat = sphere.mercator(np.column_stack([x, y, z]))
     np.testing.assert_array_equal(lon, elon)
     np.testing.assert_array_equal(lat, elat)
     assert np.all(np.abs(np.diff(lon)) < math.pi)  # the mod 2 pi is removed
@@ -163,12 +167,12 @@ def test_Lsphereall_mercator_and_area(dive):
     # boundary points sit on the curve at the stage boundaries
     path = divecore.trajectory(dive.stages, np.concatenate([[0.0], np.cumsum([s.duration for s in dive.stages])]))
     blon, blat = ax.lines[1].get_xdata(), ax.lines[1].get_ydata()
-    np.testing.assert_allclose(blat, figures.mercator(path.L)[1], atol=1e-9)
+    np.testing.assert_allclose(blat, sphere.mercator(path.L)[1], atol=1e-9)
     assert len(blon) == len(dive.stages) + 1 and set(blon) <= set(lon)
 
 
 def test_areas_bars(dive):
-    fig = figures.areas(dive, samples=1000)
+    fig = dive_figures.areas(dive, samples=1000)
     bars = [p.get_height() for p in fig.axes[0].patches]
     np.testing.assert_allclose(bars, [dive.areas[f"A{k}"] for k in range(2, 9)], rtol=1e-14)
 
@@ -177,7 +181,7 @@ def test_sphereY_separatrices_and_orbits():
     body = divecore.Body.frohlich()
     I = body.inertia(math.pi, math.pi)  # noqa: E741
     _, J = body.principal(math.pi, math.pi)
-    ax = figures.sphereY(l=L, twisting=2, wobbling=2, samples=200).axes[0]
+    ax = rigid_figures.sphereY(l=L, twisting=2, wobbling=2, samples=200).axes[0]
     Iinv = np.linalg.inv(I)
 
     def energy(P):
@@ -200,10 +204,10 @@ def test_sphereY_separatrices_and_orbits():
 def test_rigidorbit_and_L3kick():
     body = divecore.Body.frohlich()
     X = -body.tilt("LU")
-    P = np.column_stack(figures.rigidorbit(l=L, samples=200).axes[0].lines[0].get_data_3d())
+    P = np.column_stack(rigid_figures.rigidorbit(l=L, samples=200).axes[0].lines[0].get_data_3d())
     orbit = divecore.RigidOrbit(body.inertia(0.0, math.pi), divecore.rotation_x(-X) @ [0.0, L, 0.0])
     np.testing.assert_allclose(P, orbit(np.linspace(0.0, orbit.period, 200)), rtol=1e-13, atol=1e-12)
-    fig = figures.L3kick(l=L, samples=200)
+    fig = kick_figures.L3kick(l=L, samples=200)
     F = np.column_stack(fig.axes[0].lines[1].get_data_3d())
     np.testing.assert_allclose(F, P @ divecore.rotation_x(X).T, atol=1e-12)
     # the HU family's energies in UU are fig:E5tk's curve
@@ -215,25 +219,25 @@ def test_rigidorbit_and_L3kick():
 @pytest.mark.parametrize("m, n", [(2.5, 3), (1.5, 8)])
 def test_other_dives(m, n):
     d = divecore.build_dive(m, n, l=120.0, shape_time=0.2)
-    ax = figures.Lsphereall(d, samples=1500).axes[1]
+    ax = dive_figures.Lsphereall(d, samples=1500).axes[1]
     lon = ax.lines[0].get_xdata()
     assert (lon[-1] - lon[0]) / (2 * math.pi) == pytest.approx(n, abs=1e-6)
-    ax = figures.E5slow(somersaults=m, twists=n, l=120.0, shape_time=0.2, samples=61).axes[0]
+    ax = dive_figures.E5slow(somersaults=m, twists=n, l=120.0, shape_time=0.2, samples=61).axes[0]
     assert ax.lines[2].get_ydata()[0] == pytest.approx(d.energy5, rel=1e-12)
 
 
 def test_five_stage_dive():
     d = divecore.build_dive(1.5, 1)
     assert d.mechanism == "five-stage"
-    _assert_not_uniform(figures.Lqfullcurve(d, samples=200))
+    _assert_not_uniform(dive_figures.Lqfullcurve(d, samples=200))
     with pytest.raises(ValueError, match="9-stage"):
-        figures.E5slow(d)
+        dive_figures.E5slow(d)
 
 
 def test_render_refuses_unknown_options(tmp_path):
     # Each figure ignores the options of the others (one set of dive options serves all), but an
     # option no figure takes is a mistake, not something to ignore.
     with pytest.raises(TypeError, match=r"unknown option\(s\) \['shapetime'\]"):
-        figures.render("E5tk", tmp_path / "e5.png", shapetime=0.2)
+        plots.render("E5tk", tmp_path / "e5.png", shapetime=0.2)
     with pytest.raises(ValueError, match="figure 'E6' is not one of"):
-        figures.render("E6", tmp_path / "e6.png")
+        plots.render("E6", tmp_path / "e6.png")

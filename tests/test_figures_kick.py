@@ -8,13 +8,17 @@ import pytest
 pytest.importorskip("matplotlib")
 
 import divecore  # noqa: E402
-from divecore import figures, kick_model  # noqa: E402
+from divecore import kick_model, plots  # noqa: E402
+from divecore.plots import dive as dive_figures  # noqa: E402
+from divecore.plots import kicks as kick_figures  # noqa: E402
+from divecore.plots import rigid as rigid_figures  # noqa: E402
+from divecore.plots import sphere  # noqa: E402
 
 L = 100.0
 
 
 def test_twistorbit_kicks_land_where_the_table_says():
-    fig = figures.twistorbit(l=L)
+    fig = kick_figures.twistorbit(l=L)
     ax = fig.axes[0]
     table = kick_model.som2twi(L)
     LR = np.asarray(table.meta["L_R"], dtype=float)
@@ -33,7 +37,7 @@ def test_twistorbit_kicks_land_where_the_table_says():
 
 
 def test_som2twi_runs_from_pure_somersault_to_pure_twist():
-    fig = figures.som2twi(l=L)
+    fig = kick_figures.som2twi(l=L)
     ax = fig.axes[0]
     points = [line.get_xydata() for line in ax.lines]
     np.testing.assert_allclose(points[-2][0], [0, L], atol=1e-9 * L)  # start: l = (0, l, 0)
@@ -43,7 +47,7 @@ def test_som2twi_runs_from_pure_somersault_to_pure_twist():
 
 
 def test_ninestagekick_starts_and_ends_at_pure_somersault():
-    fig = figures.ninestagekick(1.5, 5, l=L)
+    fig = kick_figures.ninestagekick(1.5, 5, l=L)
     mercator = fig.axes[-1]
     start, end = mercator.lines[-1].get_xydata()  # l at the start and at the end
     for point in (start, end):  # l = (0, l, 0): longitude pi/2 (mod 2 pi), latitude 0

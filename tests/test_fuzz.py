@@ -25,8 +25,10 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 import divecore
-from divecore import Body, RigidOrbit, Stage, animation
-from divecore.__main__ import main as cli
+from divecore import Body, RigidOrbit, Stage
+from divecore.body import geometry
+from divecore.plots import animation
+from divecore.cli import main as cli
 
 pytestmark = pytest.mark.fuzz
 
@@ -239,7 +241,7 @@ TARGETS = [
     ("save_body", divecore.save_body, [arg(st.just(BODY)), arg(paths)], {"name": arg(words)}),
     ("load_body", divecore.load_body, [arg(paths)], {}),
     ("frame_times", animation.frame_times, [arg(st.floats(0, 3)), arg(st.floats(-1, 60)), arg(st.floats(-1, 4))], {}),
-    ("animation.pose", animation.pose, [arg(st.just(BODY)), arg(st.lists(angles, max_size=3))], {}),
+    ("geometry.pose", geometry.pose, [arg(st.just(BODY)), arg(st.lists(angles, max_size=3))], {}),
     ("resolve_body", divecore.resolve_body, [arg(words)], {}),
     ("body_from_dict", divecore.body_from_dict, [arg(st.just(divecore.body_to_dict(BODY)))], {}),
     ("combine", divecore.combine, [arg(st.lists(st.tuples(floats, vec3, st.just(np.eye(3))), max_size=3))], {}),
@@ -271,8 +273,8 @@ def draw_and_call(fn, positional, keywords, data):
     check(fn, *args, **kwargs)
 
 
-SLOW_TARGETS = {"render": ("matplotlib", "divecore.figures", "render", lambda figures: (
-    [arg(st.sampled_from(sorted(figures.FIGURES))), arg(paths)],
+SLOW_TARGETS = {"render": ("matplotlib", "divecore.plots", "render", lambda plots: (
+    [arg(st.sampled_from(sorted(plots.FIGURES))), arg(paths)],
     {"dpi": arg(st.floats(-1, 40)), "samples": arg(st.integers(-1, 12)), "l": arg(st.floats(-1, 200)),
      "somersaults": arg(st.floats(0, 3)), "twists": arg(st.integers(0, 6))})),
     "body_from_yeadon": ("yeadon", "divecore.yeadon_body", "body_from_yeadon", lambda module: (

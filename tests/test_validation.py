@@ -170,8 +170,8 @@ CASES = [
      ["combine", "overflows"]),
     ("type", lambda: divecore.frohlich_from_parts(leg_offset=1j), TypeError, ["leg_offset must be a real number"]),
     ("type", lambda: divecore.body_to_dict(None), TypeError, ["body must be a divecore.Body", "NoneType"]),
-    ("type", lambda: divecore.animation.frame_times(True), TypeError, ["total_time must be a real number", "bool"]),
-    ("time", lambda: divecore.animation.frame_times(1.0, fps=-1), ValueError, ["fps = -1.0 is outside (0, inf)"]),
+    ("type", lambda: divecore.plots.animation.frame_times(True), TypeError, ["total_time must be a real number", "bool"]),
+    ("time", lambda: divecore.plots.animation.frame_times(1.0, fps=-1), ValueError, ["fps = -1.0 is outside (0, inf)"]),
     ("type", lambda: divecore.save_body(B, "b.json", name=3), TypeError, ["name must be a string", "int"]),
 ]
 

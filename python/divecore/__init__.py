@@ -1,4 +1,13 @@
-"""divecore: geometric mechanics of twisting somersaults (Tong & Dullin, "A New Twisting Somersault - 513XD")."""
+"""divecore: geometric mechanics of twisting somersaults (Tong & Dullin, "A New Twisting Somersault - 513XD").
+
+The core's types and functions and the main Python entry points are re-exported here. The
+sub-packages and modules `body`, `plots` (figures and `plots.animation`), `kick_model` and `cli` are
+attributes too, imported when first used, so ``import divecore`` stays light (numpy and the
+compiled core only).
+"""
+
+import importlib as _importlib
+from typing import Any as _Any
 
 from ._core import (
     Body,
@@ -12,6 +21,7 @@ from ._core import (
     abduction_inertia,
     abduction_momentum_coefficients,
     aligned_orientation,
+    arm_path,
     ellipe,
     ellipf,
     ellipj,
@@ -74,6 +84,7 @@ __all__ = [
     "abduction_inertia",
     "abduction_momentum_coefficients",
     "aligned_orientation",
+    "arm_path",
     "body_from_dict",
     "body_to_dict",
     "build_dive",
@@ -104,3 +115,16 @@ __all__ = [
     "somersault_angle",
     "trajectory",
 ]
+
+#: sub-packages and modules loaded on first use: divecore.plots, divecore.kick_model, ...
+_LAZY = ("body", "cli", "kick_model", "plots")
+
+
+def __getattr__(name: str) -> _Any:
+    if name in _LAZY:
+        return _importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))

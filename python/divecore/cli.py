@@ -1,4 +1,4 @@
-"""The divecore command line: `divecore COMMAND ...` or `python -m divecore COMMAND ...`."""
+"""The divecore command line: `divecore COMMAND ...` or `python -m divecore COMMAND ...`; `main` is its entry point."""
 
 from __future__ import annotations
 
@@ -127,31 +127,31 @@ def _scan(args: argparse.Namespace) -> str:
 
 
 def _plot(args: argparse.Namespace) -> str:
-    from . import figures
+    from . import plots
 
     if args.list:
-        return "\n".join(f"{name:12s} {(fn.__doc__ or '').strip().splitlines()[0]}" for name, fn in figures.FIGURES.items())
+        return "\n".join(f"{name:12s} {figure.description}" for name, figure in plots.FIGURES.items())
     if args.name is None:
         raise ValueError("name a figure (divecore plot --list shows them)")
-    if args.name not in figures.FIGURES:
-        raise ValueError(f"figure {args.name!r} is not one of {', '.join(figures.FIGURES)}")
+    if args.name not in plots.FIGURES:
+        raise ValueError(f"figure {args.name!r} is not one of {', '.join(plots.FIGURES)}")
     out = args.out or f"{args.name}.png"
     options = {k: v for k, v in (("somersaults", args.somersaults), ("twists", args.twists), ("l", args.l),
                                   ("shape_time", args.shape_time)) if v is not None}
     import inspect
 
-    accepted = inspect.signature(figures.FIGURES[args.name]).parameters
+    accepted = inspect.signature(plots.FIGURES[args.name].draw).parameters
     if args.body != "frohlich":
         options["body"] = _body(args)
     for key in options:
         if key not in accepted:
             raise ValueError(f"figure {args.name} takes no --{key.replace('_', '-')}")
-    figures.render(args.name, out, dpi=args.dpi, **options)
+    plots.render(args.name, out, dpi=args.dpi, **options)
     return f"wrote {out}"
 
 
 def _animate(args: argparse.Namespace) -> str:
-    from . import animation
+    from .plots import animation
 
     body = _body(args)
     dive = _build(args, mechanism=args.mechanism, body=body)
@@ -309,6 +309,3 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())

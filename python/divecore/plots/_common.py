@@ -1,33 +1,46 @@
-"""matplotlib, imported lazily: Figures on the Agg canvas without pyplot (headless-safe)."""
+"""What every figure shares: matplotlib imported lazily (Figures on the Agg canvas, no pyplot: headless
+and without global state), the file formats, units and argument checks."""
 
 from __future__ import annotations
 
-import math
+from typing import Any
 
-__all__ = ["FORMATS", "SHAPES", "_add_3d", "_figure"]
+from .. import _checks
 
-#: the rest shapes (alpha_l, alpha_r) by arm code (U up = pi, D down = 0), left letter first
-SHAPES = {"UU": (math.pi, math.pi), "DU": (0.0, math.pi), "UD": (math.pi, 0.0), "DD": (0.0, 0.0)}
+__all__ = ["COLORS", "ENERGY", "FORMATS", "MOMENTUM", "add_3d", "check_samples", "figure"]
+
 #: the file formats a figure is saved in
 FORMATS = ("png", "pdf", "svg")
+MOMENTUM = r"kg m$^2$/s"
+ENERGY = "J"
+COLORS = ("C0", "C1", "C2", "C3")
 
 
-def _figure(**kwargs):
+def _missing(error: ImportError) -> ImportError:
+    return ImportError("plots need matplotlib: pip install 'divecore[plot]'")
+
+
+def figure(**kwargs: Any):
     """A new Figure on the Agg canvas (no pyplot)."""
     try:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
     except ImportError as error:  # pragma: no cover - exercised only without matplotlib
-        raise ImportError("plots need matplotlib: pip install 'divecore[plot]'") from error
+        raise _missing(error) from error
     fig = Figure(**kwargs)
     FigureCanvasAgg(fig)
     return fig
 
 
-def _add_3d(fig, *args):
+def add_3d(fig, *args: Any):
     """A 3-D subplot (registers mplot3d's projection first)."""
     try:
-        import mpl_toolkits.mplot3d  # noqa: F401  (registers the 3-D projection)
+        import mpl_toolkits.mplot3d  # noqa: F401  (importing it registers the 3-D projection)
     except ImportError as error:  # pragma: no cover
-        raise ImportError("plots need matplotlib: pip install 'divecore[plot]'") from error
+        raise _missing(error) from error
     return fig.add_subplot(*args, projection="3d")
+
+
+def check_samples(samples: Any, name: str = "samples", low: int = 3) -> int:
+    """A whole number of samples in [low, 10^7]."""
+    return _checks.whole(name, samples, low, 10**7)

@@ -41,10 +41,10 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from . import _checks, _core
-from ._core import Body
-from .bodies import resolve_body
-from .body_figures import pose
+from .. import _checks, _core
+from .._core import Body
+from ..bodies import resolve_body
+from ..body.geometry import pose
 
 __all__ = ["FORMATS", "Frame", "animate", "frame_times", "frames"]
 
@@ -156,7 +156,7 @@ def _total_time(source) -> float:
 
 def _motion(source, times: np.ndarray, body: Body | None, l: float | None) -> _Motion:  # noqa: E741
     """The state at the frame times of a DiveResult, a sequence of Stage or a Trajectory."""
-    from .dynamics import trajectory
+    from ..dynamics import trajectory
 
     if hasattr(source, "t") and hasattr(source, "q") and hasattr(source, "L"):  # a Trajectory
         return _from_trajectory(source, times)
@@ -249,7 +249,7 @@ class _Renderer:
     def faces(self, q, shape):
         """(polygons (F, 4, 2) in supersampled pixels, colours (F, 3), depths (F,)) of the visible faces."""
         Rq = np.asarray(_core.rotation_of(q), dtype=float)
-        g = pose(self.body, (float(shape[0]), float(shape[1])))
+        g = pose(self.body, tuple(float(a) for a in shape))
         w, h = self.size
         cx, cy = 0.5 * w * _SUPERSAMPLE, 0.55 * h * _SUPERSAMPLE
         P = np.stack([self.right, self.up])  # (2, 3)

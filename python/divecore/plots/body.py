@@ -1,145 +1,42 @@
-"""The paper's figures of the athlete's body (fig:model, fig:equilibria, fig:fastkicks, fig:5stage,
-fig:9stage), drawn from divecore's body model.
+"""Figures of the athlete's body (fig:model, fig:equilibria, fig:fastkicks, fig:5stage, fig:9stage),
+drawn from the body model.
 
-Every figure is a `matplotlib.figure.Figure` on the Agg canvas, built without pyplot (headless, no
-global state); matplotlib is imported only when a figure is drawn (``pip install 'divecore[plot]'``).
+Each segment is its equivalent uniform ellipsoid placed by the core's `Body.pose`
+(`divecore.body.geometry`), so any `Body` is drawn as the dynamics sees it, a tree of any depth
+included. For Frohlich's model the trunk (head, torso, both legs, which therefore are not omitted
+as in the paper's fig:model) is 0.20 x 0.38 x 2.03 m and each arm 0.10 x 0.10 x 0.86 m; this is
+*not* the paper's tab:dimensions geometry (head sphere, torso cuboid, legs, cylindrical arms), whose
+solids are not centred in the segment frames the dynamics needs.
 
-* `BODY_FIGURES`: name -> function ("model", "equilibria", "fastkicks", "5stage", "9stage").
-* `render(name, path, **options)`: draw one and save it as .png, .pdf or .svg.
-* `pose(body, shape)`: the geometry a pose is drawn from (centres, rotations, joints, semi-axes).
-
-How the segments are drawn
---------------------------
-Each segment B_i is drawn as its *equivalent uniform ellipsoid*: the solid ellipsoid of mass m_i
-whose principal moments are the segment's own (``Segment.inertia``, in F_i), i.e. semi-axes
-
-    a_x^2 = 5 / (2 m) (I_y + I_z - I_x),  a_y^2 = 5 / (2 m) (I_x + I_z - I_y),
-    a_z^2 = 5 / (2 m) (I_x + I_y - I_z),
-
-centred at C_i (``Body.centres``) with axes R_i e_k. This uses only what the dynamics uses (mass,
-centre of mass, principal moments; sec:model) and works for any `Body`; it is *not* the paper's
-tab:dimensions geometry (head sphere, torso cuboid, legs, cylindrical arms), whose solids are not
-centred in the segment frames the dynamics needs. For Frohlich's model the trunk (head, torso, both
-legs, which therefore are not omitted as in the paper's fig:model) is 0.20 x 0.38 x 2.03 m and each
-arm 0.10 x 0.10 x 0.86 m. Points of segment i in F_C are C_i + R_i x for x in F_i; R_i is the
-rotation about ``Segment.axis`` by ``direction * shape[coordinate]`` (R_l = R_x(alpha_l),
-R_r = R_x(-alpha_r)); the trunk has R_b = 1.
-
-F_C: x points to the athlete's front (cartwheel axis), y to the athlete's left (somersault axis),
-z to the head (twist axis). Pose strips (fastkicks, 5stage, 9stage) are front views, exact
-projections of the ellipsoids onto the (y, z) plane, seen from in front (+x); equilibria and model
-are 3-D.
+Pose strips (fastkicks, 5stage, 9stage) are front views, exact projections of the ellipsoids onto the
+(y, z) plane, seen from in front (+x); equilibria and model are 3-D.
 
 Drawn data
 ----------
 Every figure stores the geometry it drew in ``fig.divecore_data`` (a dict; the keys are given in each
-docstring), so tests and users can check it: each pose is the dict returned by `pose` (``shape``,
-``name``, ``centres`` (n, 3), ``rotations`` (n, 3, 3), ``semi_axes`` (n, 3), ``joints``). The 2-D
-ellipses of the front views are `matplotlib.patches.Ellipse` patches whose ``center`` is (C_y, C_z).
+docstring), so tests and users can check it: each pose is the dict of `divecore.body.geometry.pose`
+(``shape``, ``name``, ``centres`` (n, 3), ``rotations`` (n, 3, 3), ``semi_axes`` (n, 3), ``joints``).
+The 2-D ellipses of the front views are `matplotlib.patches.Ellipse` patches whose ``center`` is
+(C_y, C_z).
 """
 
 from __future__ import annotations
 
 import math
-import os
-from collections.abc import Callable
 
 import numpy as np
 
-from . import _checks
-from ._core import Body
-from ._plotting import FORMATS, SHAPES, _add_3d, _figure
-from .bodies import resolve_body
+from .. import _core
+from .._core import Body
+from ..body.geometry import move_shapes, pose
+from ..bodies import resolve_body
+from ._common import add_3d, figure
 
-__all__ = [
-    "BODY_FIGURES",
-    "equilibria",
-    "fastkicks",
-    "five_stage",
-    "kick_shapes",
-    "model",
-    "nine_stage",
-    "pose",
-    "render",
-    "semi_axes",
-    "strip",
-]
+__all__ = ["KICKS", "equilibria", "fastkicks", "five_stage", "model", "nine_stage", "strip"]
 
 PI = math.pi
-# per arm letter: (start position, end position); U up, D down, H raised, L lowered
-_ARM_MOVES = {"U": ("U", "U"), "D": ("D", "D"), "H": ("D", "U"), "L": ("U", "D")}
 _SEGMENT_COLORS = ("0.80", "C0", "C1")
 _BACK = "0.1"
-
-
-# --------------------------------------------------------------------------------------------------
-# Geometry
-
-
-def _body(body) -> Body:
-    return resolve_body(body)
-
-
-def _shape(shape) -> tuple[str, tuple[float, float]]:
-    """(name, (alpha_l, alpha_r)) of a shape given by its code ("DU": left down, right up) or angles."""
-    if isinstance(shape, str):
-        if shape not in SHAPES:
-            raise ValueError(f"shape {shape!r} is not one of {', '.join(SHAPES)} (or give (alpha_l, alpha_r))")
-        return shape, SHAPES[shape]
-    al, ar = (float(a) for a in _checks.array("shape", shape, (2,)))
-    return f"({al:.3g}, {ar:.3g})", (al, ar)
-
-
-def _rotation(axis, angle: float) -> np.ndarray:
-    """Rotation by `angle` about the unit vector `axis` (Rodrigues); equals rotation_x for e_x."""
-    k = np.asarray(axis, dtype=float)
-    k = k / np.linalg.norm(k)
-    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * K + (1.0 - math.cos(angle)) * (K @ K)
-
-
-def semi_axes(segment) -> np.ndarray:
-    """Semi-axes (m) along the segment's own x, y, z of the uniform solid ellipsoid with the segment's
-    mass and principal moments: a_x^2 = 5 / (2 m) (I_y + I_z - I_x), and cyclically."""
-    I = np.diag(np.asarray(segment.inertia, dtype=float))  # noqa: E741
-    m = float(segment.mass)
-    sq = 5.0 / (2.0 * m) * (I.sum() - 2.0 * I)
-    if np.any(sq <= 0):
-        raise ValueError(f"segment {segment.name!r}: moments {I} violate the triangle inequality")
-    return np.sqrt(sq)
-
-
-def pose(body: Body | None = None, shape="DU") -> dict:
-    """The geometry of `body` in `shape` (a code such as "DU" or (alpha_l, alpha_r)) in F_C:
-
-    ``centres`` (n, 3) = body.centres(*shape); ``rotations`` (n, 3, 3) R_i; ``semi_axes`` (n, 3);
-    ``names``; ``joints``: one dict per non-root segment i with ``child``, ``parent``, ``from_parent``
-    = C_p + R_p J~_p^i and ``from_self`` = C_i + R_i J~_i^p (the joint condition eq:jointcond says
-    they are the same point), ``vector_parent`` = R_p J~_p^i, ``vector_self`` = R_i J~_i^p.
-    """
-    body = _body(body)
-    name, angles = _shape(shape)
-    segments = list(body.segments)
-    centres = np.asarray(body.centres(*angles), dtype=float)
-    rotations = []
-    for s in segments:
-        if s.parent < 0:
-            rotations.append(np.eye(3))
-        else:
-            rotations.append(_rotation(s.axis, float(s.direction) * angles[s.coordinate]))
-    rotations = np.array(rotations)
-    joints = []
-    for i, s in enumerate(segments):
-        if s.parent < 0:
-            continue
-        p = s.parent
-        vp = rotations[p] @ np.asarray(s.joint_on_parent, dtype=float)
-        vs = rotations[i] @ np.asarray(s.joint_on_self, dtype=float)
-        joints.append({"child": i, "parent": p, "vector_parent": vp, "vector_self": vs,
-                       "from_parent": centres[p] + vp, "from_self": centres[i] + vs})
-    return {"shape": angles, "name": name, "names": [s.name for s in segments], "centres": centres,
-            "rotations": rotations, "semi_axes": np.array([semi_axes(s) for s in segments]),
-            "joints": joints}
 
 
 def _ellipsoid_mesh(centre, R, a, n=24):
@@ -249,20 +146,23 @@ def model(shape="DU", body: Body | None = None, frame_offset=(0.0, 0.75, -0.55),
     ``com_arrows`` [(start, vector)] one per segment, ending at C_i; ``joint_arrows``
     [(start, vector, child, side)] with side "parent" or "self", ending at the shoulder.
     """
-    body = _body(body)
+    body = resolve_body(body)
     g = pose(body, shape)
-    fig = _figure(figsize=(11.0, 5.6), layout="constrained")
-    names = [r"$B_b$", r"$B_l$", r"$B_r$"]
-    frames = [r"$\mathcal{F}_b$", r"$\mathcal{F}_l$", r"$\mathcal{F}_r$"]
+    fig = figure(figsize=(11.0, 5.6), layout="constrained")
+    # the paper's b, l, r for its three segments; the segments' own names otherwise
+    paper = g["names"] == ["trunk", "left_arm", "right_arm"]
+    subscripts = ["b", "l", "r"] if paper else [n.replace("_", r"\ ") for n in g["names"]]
+    names = [rf"$B_{{\mathrm{{{k}}}}}$" if len(k) > 1 else rf"$B_{k}$" for k in subscripts]
+    frames = [rf"$\mathcal{{F}}_{{\mathrm{{{k}}}}}$" if len(k) > 1 else rf"$\mathcal{{F}}_{k}$" for k in subscripts]
     origin = np.asarray(frame_offset, dtype=float)
 
-    ax = _add_3d(fig, 1, 2, 1)
+    ax = add_3d(fig, 1, 2, 1)
     _draw_3d(ax, g, alpha=0.25)
     for i, (C, R) in enumerate(zip(g["centres"], g["rotations"])):
         for k, color in enumerate(("r", "g", "b")):
             _arrow(ax, C, triad * R[:, k], color=color, linewidth=1.2)
-        ax.text(*(C + np.array([0.0, 0.05, 0.05])), frames[i % 3], fontsize=9)
-        ax.text(*(C + R @ np.array([0.0, 0.0, -0.9 * g["semi_axes"][i][2]])), names[i % 3], fontsize=9)
+        ax.text(*(C + np.array([0.0, 0.05, 0.05])), frames[i], fontsize=9)
+        ax.text(*(C + R @ np.array([0.0, 0.0, -0.9 * g["semi_axes"][i][2]])), names[i], fontsize=9)
     for k, color in enumerate(("r", "g", "b")):
         _arrow(ax, origin, 1.5 * triad * np.eye(3)[:, k], color=color, linewidth=1.2, linestyle="--")
         ax.text(*(origin + 1.65 * triad * np.eye(3)[:, k]), "xyz"[k], fontsize=8, color=color)
@@ -272,14 +172,14 @@ def model(shape="DU", body: Body | None = None, frame_offset=(0.0, 0.75, -0.55),
     ax.set_title(f"(a) segments $B_i$, frames $\\mathcal{{F}}_i$ and $\\mathcal{{F}}_C$ (dashed), shape {g['name']}",
                  fontsize=9)
 
-    ax = _add_3d(fig, 1, 2, 2)
+    ax = add_3d(fig, 1, 2, 2)
     _draw_3d(ax, g, alpha=0.12)
     com_arrows, joint_arrows = [], []
     zero = np.zeros(3)
     for i, C in enumerate(g["centres"]):
         _arrow(ax, zero, C, color="k", linewidth=1.5, ratio=0.1)
         com_arrows.append((zero, C.copy()))
-        ax.text(*(0.5 * C + np.array([0.0, 0.03, 0.0])), rf"$\mathbf{{C}}_{'blr'[i % 3]}$", fontsize=9)
+        ax.text(*(0.5 * C + np.array([0.0, 0.03, 0.0])), rf"$\mathbf{{C}}_{{\mathrm{{{subscripts[i]}}}}}$", fontsize=9)
     for j in g["joints"]:
         c, p = j["child"], j["parent"]
         _arrow(ax, g["centres"][p], j["vector_parent"], color="C2", linestyle="--", linewidth=1.3, ratio=0.1)
@@ -296,7 +196,8 @@ def model(shape="DU", body: Body | None = None, frame_offset=(0.0, 0.75, -0.55),
     _equal_3d(ax, _extent(g))
     ax.view_init(elev=15, azim=30)
     ax.set_title(r"(b) centre-of-mass vectors $\mathbf{C}_i$ (solid), joint vectors (dashed)", fontsize=9)
-    fig.suptitle(f"fig:model  three-segment body, shape {g['name']}", fontsize=10)
+    count = {3: "three", 4: "four", 5: "five"}.get(len(g["names"]), str(len(g["names"])))
+    fig.suptitle(f"fig:model  {count}-segment body, shape {g['name']}", fontsize=10)
     fig.divecore_data = {"pose": g, "frame_origin": origin, "com_arrows": com_arrows, "joint_arrows": joint_arrows}
     return fig
 
@@ -316,16 +217,15 @@ def equilibria(shape="UU", body: Body | None = None, l: float = 1.0, **_ignored)
     ``fig.divecore_data``: ``pose``; ``axes`` (3, 3) the unit principal axes (rows: cartwheel,
     somersault, twist) in F_C; ``moments`` (J_x, J_y, J_z) in kg m^2; ``L`` (3, 3) = l * axes.
     """
-    body = _body(body)
+    body = resolve_body(body)
     g = pose(body, shape)
-    p, J = body.principal(*g["shape"])
-    Rp = _rotation((1.0, 0.0, 0.0), float(p))
-    axes = Rp.T.copy()  # rows: principal axes
-    fig = _figure(figsize=(12.0, 4.8), layout="constrained")
+    Rp, J = (np.asarray(a, dtype=float) for a in _core.principal_axes(body.inertia(*g["shape"])))
+    axes = Rp.T.copy()  # rows: principal axes (R_p of eq:p for the paper's body, about x)
+    fig = figure(figsize=(12.0, 4.8), layout="constrained")
     titles = ("Cartwheel", "Somersault", "Twist")
     ext = _extent(g)
     for k in range(3):
-        ax = _add_3d(fig, 1, 3, k + 1)
+        ax = add_3d(fig, 1, 3, k + 1)
         _draw_3d(ax, g, alpha=1.0, back=True, n=28)
         e = axes[k]
         ax.plot(*np.stack([-1.2 * e, 1.2 * e]).T, ":", color="k", linewidth=1.0)
@@ -342,26 +242,12 @@ def equilibria(shape="UU", body: Body | None = None, l: float = 1.0, **_ignored)
         _equal_3d(ax, np.vstack([ext, 1.2 * e, -1.2 * e]), pad=0.02)
         ax.view_init(elev=15, azim=-60)
         vec = ", ".join("l" if i == k else "0" for i in range(3))
-        frame = "" if abs(p) < 1e-12 else r" in $\mathcal{F}_P$"
+        frame = "" if np.allclose(Rp, np.eye(3), rtol=0, atol=1e-12) else r" in $\mathcal{F}_P$"
         ax.set_title(f"({'abc'[k]}) {titles[k]} " + rf"$\mathbf{{L}} = ({vec})^t${frame}" + "\n"
                      + rf"$J_{'xyz'[k]}$ = {J[k]:.3f} kg m$^2$", fontsize=9)
     fig.suptitle(f"fig:equilibria  steady rotations, shape {g['name']} (back shaded dark)", fontsize=10)
     fig.divecore_data = {"pose": g, "axes": axes, "moments": np.asarray(J, dtype=float), "L": l * axes}
     return fig
-
-
-# --------------------------------------------------------------------------------------------------
-# Arm codes
-
-
-def kick_shapes(code: str) -> tuple[str, str]:
-    """Start and end shape codes of the arm code `code` (left letter first): U stays up, D stays down,
-    H is raised (D -> U), L is lowered (U -> D). E.g. "LU" -> ("UU", "DU")."""
-    if len(code) != 2 or any(c not in _ARM_MOVES for c in code):
-        raise ValueError(f"arm code {code!r} is not two of the letters U, D, H, L")
-    start = "".join(_ARM_MOVES[c][0] for c in code)
-    end = "".join(_ARM_MOVES[c][1] for c in code)
-    return start, end
 
 
 def _tilt_label(code: str, theta: float) -> str:
@@ -387,14 +273,14 @@ def fastkicks(body: Body | None = None, kicks=KICKS, **_ignored):
 
     ``fig.divecore_data``: ``kicks`` = [{"code", "start", "end" (poses), "tilt", "label"}].
     """
-    body = _body(body)
+    body = resolve_body(body)
     kicks = tuple(kicks)
     rows = math.ceil(len(kicks) / 3)
-    fig = _figure(figsize=(10.5, 3.9 * rows), layout="constrained")
+    fig = figure(figsize=(10.5, 3.9 * rows), layout="constrained")
     subfigs = np.atleast_1d(fig.subfigures(rows, 3)).ravel()
     data = []
     for n, code in enumerate(kicks):
-        start, end = kick_shapes(code)
+        start, end = move_shapes(code)
         theta = float(body.tilt(code))
         g0, g1 = pose(body, start), pose(body, end)
         sub = subfigs[n]
@@ -430,17 +316,17 @@ def strip(moves, start="UU", body: Body | None = None, title: str = "", **_ignor
 
     ``fig.divecore_data``: ``shapes`` (codes of the poses), ``moves``, ``poses`` (see `pose`).
     """
-    body = _body(body)
+    body = resolve_body(body)
     shapes = [start]
     for code in moves:
-        s, e = kick_shapes(code)
+        s, e = move_shapes(code)
         if s != shapes[-1]:
             raise ValueError(f"move {code} starts from {s}, but the athlete is in {shapes[-1]}")
         shapes.append(e)
     poses = [pose(body, s) for s in shapes]
     n = len(shapes)
     ratios = [1.0 if k % 2 == 0 else 0.6 for k in range(2 * n - 1)]
-    fig = _figure(figsize=(1.6 * n + 0.9 * (n - 1) + 0.6, 3.6), layout="constrained")
+    fig = figure(figsize=(1.6 * n + 0.9 * (n - 1) + 0.6, 3.6), layout="constrained")
     gs = fig.add_gridspec(1, 2 * n - 1, width_ratios=ratios)
     first = None
     for k in range(2 * n - 1):
@@ -473,24 +359,3 @@ def five_stage(body: Body | None = None, **_ignored):
 def nine_stage(body: Body | None = None, **_ignored):
     """fig:9stage: UU -LU-> DU -HL-> UD -LH-> DU -HU-> UU, the 9-stage dive (see `strip`)."""
     return strip(("LU", "HL", "LH", "HU"), "UU", body, "fig:9stage  9-stage dive for more twists")
-
-
-# --------------------------------------------------------------------------------------------------
-
-BODY_FIGURES: dict[str, Callable] = {
-    "model": model,
-    "equilibria": equilibria,
-    "fastkicks": fastkicks,
-    "5stage": five_stage,
-    "9stage": nine_stage,
-}
-
-
-def render(name: str, path, *, dpi: float = 150, **options):
-    """Draw body figure `name` (a key of BODY_FIGURES) and save it to `path` (.png, .pdf or .svg);
-    the same as divecore.figures.render. Returns the Figure."""
-    if name not in BODY_FIGURES:
-        raise ValueError(f"figure {name!r} is not one of {', '.join(BODY_FIGURES)}")
-    from .figures import render as render_figure
-
-    return render_figure(name, path, dpi=dpi, **options)

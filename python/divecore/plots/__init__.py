@@ -1,0 +1,85 @@
+"""The paper's figures and the dive's animation, drawn from divecore's own computation.
+
+One function per figure; each returns a `matplotlib.figure.Figure` built without pyplot (no global
+state, no display: headless-safe). matplotlib is an optional dependency (``pip install
+'divecore[plot]'``) imported only when a figure is drawn, so importing this package is light.
+
+* `FIGURES`: name (the paper's \\label without ``fig:``) -> `Figure` (its function and a one-line
+  description); `render(name, path, **options)` draws one and saves it as .png, .pdf or .svg.
+* The families: `rigid` (the rigid body), `kicks` (the kick model), `dive` (a whole dive with
+  realistic moves), `body` (the athlete's body); `sphere` has the L-sphere drawing they share.
+* `animation`: the dive as GIF, MP4 or an HTML player (Pillow; imageio-ffmpeg for MP4).
+
+The data each figure shows are its first lines (``ax.lines``), in the order its docstring gives, so
+that tests and users can read them back with ``get_xydata()`` (``get_data_3d()`` on 3-D axes).
+"""
+
+from __future__ import annotations
+
+import functools
+import inspect
+import os
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from . import animation, body, dive, kicks, rigid
+from ._common import FORMATS
+
+__all__ = ["FIGURES", "Figure", "animation", "render"]
+
+
+@dataclass(frozen=True)
+class Figure:
+    """A figure of the registry: the function that draws it and what it shows, in one line."""
+
+    draw: Callable[..., Any]
+    description: str
+
+
+FIGURES: dict[str, Figure] = {
+    "E5tk": Figure(kicks.E5tk, "E_5 against the kick timing tau_3 in the kick model (HU and HL kicks)"),
+    "E5slow": Figure(dive.E5slow, "E_5 against tau_3 with realistic moves, and its maximum (9-stage dives)"),
+    "E7slow": Figure(dive.E7slow, "E_7 against tau_5 with realistic moves, touching E_3 (9-stage dives)"),
+    "Lqfullcurve": Figure(dive.Lqfullcurve, "L(t) in the body frame and the orientation quaternion q(t)"),
+    "Lsphereall": Figure(dive.Lsphereall, "the dive's L(t) on the L-sphere and in the Mercator projection"),
+    "areas": Figure(dive.areas, "the stage areas A_i as bars and as shaded Mercator panels"),
+    "sphereY": Figure(rigid.sphereY, "the L-sphere of a rigid shape: separatrices, twisting and wobbling orbits"),
+    "rigidorbit": Figure(rigid.rigidorbit, "the stage-3 orbit of the rigid DU shape through R_x(-X) l"),
+    "L3kick": Figure(kicks.L3kick, "the stage-3 orbit and the states a kick at each time reaches"),
+    "9stagekick": Figure(kicks.ninestagekick, "the 9-stage kick-model dive on the L-sphere and in Mercator"),
+    "twistorbit": Figure(kicks.twistorbit, "the HL kick timing that reaches the orbit to the pure twist"),
+    "som2twi": Figure(kicks.som2twi, "from pure somersault to pure twist by kicks, in the L_x L_y plane"),
+    "model": Figure(body.model, "the segments, their frames, centres of mass and joint vectors"),
+    "equilibria": Figure(body.equilibria, "the steady rotations about the principal axes: cartwheel, somersault, twist"),
+    "fastkicks": Figure(body.fastkicks, "the six impulsive shape changes and their tilts X and Y"),
+    "5stage": Figure(body.five_stage, "the poses of the 5-stage dive: UU, LU, DU, HU, UU"),
+    "9stage": Figure(body.nine_stage, "the poses of the 9-stage dive: UU, LU, DU, HL, UD, LH, DU, HU, UU"),
+}
+
+
+def render(name: str, path: str | os.PathLike[str], *, dpi: float = 150, **options: Any) -> Any:
+    """Draw figure `name` (a key of FIGURES) with `options` and save it to `path`; the format is the
+    suffix: .png, .pdf or .svg. Returns the matplotlib Figure."""
+    if not isinstance(name, str) or name not in FIGURES:
+        raise ValueError(f"figure {name!r} is not one of {', '.join(FIGURES)}")
+    suffix = os.path.splitext(os.fspath(path))[1].lower().lstrip(".")
+    if suffix not in FORMATS:
+        raise ValueError(f"path {os.fspath(path)!r}: the format .{suffix} is not one of .png, .pdf, .svg")
+    unknown = sorted(set(options) - option_names())
+    if unknown:
+        raise TypeError(f"render(): unknown option(s) {unknown}; the figures take {sorted(option_names())}")
+    fig = FIGURES[name].draw(**options)
+    fig.savefig(path, format=suffix, dpi=dpi)
+    return fig
+
+
+@functools.lru_cache(maxsize=1)
+def option_names() -> frozenset[str]:
+    """Every keyword some figure takes (each figure ignores the others' options, so that one set of
+    dive options serves all)."""
+    names: set[str] = set()
+    for f in FIGURES.values():
+        names |= {p.name for p in inspect.signature(f.draw).parameters.values() if p.kind is not p.VAR_KEYWORD}
+    return frozenset(names)
+

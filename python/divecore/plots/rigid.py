@@ -1,0 +1,76 @@
+"""Figures of the rigid body (sec:model): fig:sphereY, the L-sphere of a shape with its separatrices
+and orbits, and fig:rigidorbit, the twisting-somersault orbit of stage 3."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import _core
+from .._core import Body
+from ..body.geometry import rest_shape
+from ..bodies import resolve_body
+from ._common import MOMENTUM, add_3d, check_samples, figure
+from .sphere import orbit_points, principal_separatrices, sphere
+
+__all__ = ["rigidorbit", "sphereY"]
+
+
+def sphereY(l: float = 100.0, shape: str = "UU", twisting: int = 3, wobbling: int = 3,  # noqa: E741
+            body: Body | None = None, samples: int = 400, **_ignored):
+    """fig:sphereY: the L-sphere of a rigid shape with the four separatrices of 2E = l^2 / J_y from the
+    poles (0, +-l, 0), and `twisting` twisting-somersault and `wobbling` wobbling-somersault orbits.
+
+    Lines (3-D, get_data_3d): [0..3] the separatrix arcs (energy l^2 / (2 J_y)), then the twisting
+    orbits, then the wobbling orbits (each one period of `RigidOrbit`), then the poles (0, +-l, 0).
+    """
+    samples = check_samples(samples)
+    angles = rest_shape(shape)
+    body = resolve_body(body)
+    I = np.asarray(body.inertia(*angles), dtype=float)  # noqa: E741
+    p, J = body.principal(*angles)
+    Rp = _core.rotation_x(p)
+    fig = figure(figsize=(6.8, 6.4))
+    ax = add_3d(fig, 1, 1, 1)
+    sphere(ax, l)
+    for n, arc in enumerate(principal_separatrices(I, l, samples)):
+        ax.plot(arc[:, 0], arc[:, 1], arc[:, 2], color="k", linewidth=1.6, label="separatrices" if n == 0 else None)
+    # Twisting orbits: through R_p (0, l cos a, l sin a) (energy above l^2/(2 J_y)); wobbling ones through
+    # R_p (l sin a, l cos a, 0) (below).
+    for n, a in enumerate(np.linspace(0.25, 1.2, twisting) if twisting else []):
+        P, _ = orbit_points(I, Rp @ np.array([0.0, l * math.cos(a), l * math.sin(a)]), samples)
+        ax.plot(P[:, 0], P[:, 1], P[:, 2], color="C3", linewidth=1.0, label="twisting somersault" if n == 0 else None)
+    for n, a in enumerate(np.linspace(0.35, 1.2, wobbling) if wobbling else []):
+        P, _ = orbit_points(I, Rp @ np.array([l * math.sin(a), l * math.cos(a), 0.0]), samples)
+        ax.plot(P[:, 0], P[:, 1], P[:, 2], color="C0", linewidth=1.0, label="wobbling somersault" if n == 0 else None)
+    poles = np.array([[0.0, l, 0.0], [0.0, -l, 0.0]]) @ Rp.T
+    ax.plot(poles[:, 0], poles[:, 1], poles[:, 2], "o", color="k", markersize=4, label=r"$(0, \pm l, 0)$")
+    ax.view_init(elev=18, azim=-35)
+    ax.legend(fontsize=8, loc="upper left")
+    ax.set_title(f"fig:sphereY  shape {shape}, l = {l:g} {MOMENTUM}\n" + r"separatrix $2E = l^2/J_y$"
+                 + f" = {l**2 / J[1]:.1f} J", fontsize=9)
+    return fig
+
+
+def rigidorbit(l: float = 100.0, body: Body | None = None, samples: int = 400, **_ignored):  # noqa: E741
+    """fig:rigidorbit: the orbit L_3(t) of the rigid DU shape through R_x(-X) l (eq:L30), a
+    counterclockwise twisting somersault. Lines: [0] the orbit over one period, [1] its start L_3(0),
+    [2] the pure somersault l."""
+    samples = check_samples(samples)
+    body = resolve_body(body)
+    X = -body.tilt("LU")
+    P, orbit = orbit_points(body.inertia(*rest_shape("DU")), _core.rotation_x(-X) @ np.array([0.0, l, 0.0]), samples)
+    fig = figure(figsize=(6.4, 6.0))
+    ax = add_3d(fig, 1, 1, 1)
+    sphere(ax, l)
+    ax.plot(P[:, 0], P[:, 1], P[:, 2], color="k", linewidth=1.6, label=r"$\mathbf{L}_3(t)$")
+    ax.plot([P[0, 0]], [P[0, 1]], [P[0, 2]], "o", color="C3", label=r"$\mathbf{L}_3(0) = R_x(-\mathcal{X})\,\mathbf{l}$")
+    ax.plot([0.0], [l], [0.0], "o", color="C0", label=r"$\mathbf{l} = (0, l, 0)$")
+    k = samples // 8
+    ax.quiver(P[k, 0], P[k, 1], P[k, 2], *(P[k + 3] - P[k]) * 4, color="k", linewidth=1.2)
+    ax.view_init(elev=15, azim=-50)
+    ax.legend(fontsize=8, loc="upper left")
+    ax.set_title(f"fig:rigidorbit  DU, l = {l:g} {MOMENTUM}: " + rf"$E_3$ = {orbit.energy:.1f} J, "
+                 + rf"$T_3$ = {orbit.period:.4f} s", fontsize=9)
+    return fig
