@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
 from typing import Any
 
 import numpy as np
@@ -24,6 +25,14 @@ def positive(name: str, value: Any) -> float:
     value = real(name, value)
     if not (math.isfinite(value) and value > 0):
         raise ValueError(f"{name} = {value} is outside (0, inf)")
+    return value
+
+
+def nonnegative(name: str, value: Any) -> float:
+    """A finite real number >= 0."""
+    value = real(name, value)
+    if not (math.isfinite(value) and value >= 0):
+        raise ValueError(f"{name} = {value} is outside [0, inf)")
     return value
 
 
@@ -71,9 +80,39 @@ def array(name: str, value: Any, shape: tuple[int, ...] | None = None) -> np.nda
     return a
 
 
+def finite_array(name: str, value: Any, shape: tuple[int, ...] | None = None) -> np.ndarray:
+    """An `array` whose every element is finite."""
+    a = array(name, value, shape)
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} = {a.tolist()} is not finite")
+    return a
+
+
 def text(name: str, value: Any) -> str:
     if not isinstance(value, str):
         raise TypeError(f"{name} must be a string, got {type(value).__name__}")
+    return value
+
+
+def instance(name: str, value: Any, cls: type | tuple[type, ...], label: str) -> Any:
+    """An instance of `cls`; `label` says what in the message (e.g. "a divecore.Body")."""
+    if not isinstance(value, cls):
+        raise TypeError(f"{name} must be {label}, got {type(value).__name__}")
+    return value
+
+
+def path(name: str, value: Any) -> str:
+    """A file path: a str or an os.PathLike that gives one."""
+    p = os.fspath(value) if isinstance(value, os.PathLike) else value
+    if not isinstance(p, str):
+        raise TypeError(f"{name} must be a str or os.PathLike, got {type(value).__name__}")
+    return p
+
+
+def choice(name: str, value: Any, options: tuple[str, ...]) -> str:
+    """One of the strings `options`."""
+    if text(name, value) not in options:
+        raise ValueError(f"{name} = {value!r} is not one of {', '.join(map(repr, options))}")
     return value
 
 
