@@ -1,4 +1,4 @@
-"""Tests of divecore.bodies: primitive solids, combine, Frohlich's parts, body files, resolve_body."""
+"""Tests of divecore.body: primitive solids, combine, Frohlich's parts, body files, resolve_body."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import divecore
-from divecore import bodies as B
+from divecore import body as B
 
 # ------------------------------------------------------------------------------------------------
 # primitive solids against Monte-Carlo integrals of the uniform solid

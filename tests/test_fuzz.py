@@ -275,7 +275,7 @@ SLOW_TARGETS = {"render": ("matplotlib", "divecore.figures", "render", lambda fi
     [arg(st.sampled_from(sorted(figures.FIGURES))), arg(paths)],
     {"dpi": arg(st.floats(-1, 40)), "samples": arg(st.integers(-1, 12)), "l": arg(st.floats(-1, 200)),
      "somersaults": arg(st.floats(0, 3)), "twists": arg(st.integers(0, 6))})),
-    "body_from_yeadon": ("yeadon", "divecore.yeadon_body", "body_from_yeadon", lambda module: (
+    "body_from_yeadon": ("yeadon", "divecore.body", "body_from_yeadon", lambda module: (
         [arg(paths)], {"symmetric": arg(st.booleans()), "density_set": arg(words)}))}
 
 

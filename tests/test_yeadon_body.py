@@ -1,4 +1,4 @@
-"""divecore.yeadon_body: the three-segment body from yeadon measurements (issue #8)."""
+"""divecore.body.yeadon: the three-segment body from yeadon measurements."""
 
 from __future__ import annotations
 
@@ -11,14 +11,13 @@ import pytest
 yeadon = pytest.importorskip("yeadon")
 
 import divecore  # noqa: E402
-from divecore.bodies import body_to_dict, combine, validate_body_dict  # noqa: E402
-from divecore.yeadon_body import (  # noqa: E402
+from divecore.body import body_to_dict, combine, resolve_body, validate_body_dict  # noqa: E402
+from divecore.body.yeadon import (  # noqa: E402
     ARM_SEGMENTS,
     TRUNK_SEGMENTS,
     YEADON_TO_BODY,
     body_dict_from_yeadon,
     body_from_yeadon,
-    resolve,
 )
 
 MALE1 = os.path.join(os.path.dirname(__file__), "..", "..", "shared", "data", "yeadon", "male1.txt")
@@ -210,14 +209,14 @@ def test_513xd_for_male1_says_why_then_builds_with_faster_moves(body):
 
 
 def test_resolve_hook(body):
-    b = resolve("yeadon:" + MALE1)
+    b = resolve_body("yeadon:" + MALE1)
     assert np.array_equal(b.inertia(1.0, 2.0), body.inertia(1.0, 2.0))
     with pytest.raises(ValueError, match="yeadon:PATH"):
-        resolve("frohlich")
+        resolve_body("yeadon")
     with pytest.raises(ValueError, match="needs the path"):
-        resolve("yeadon:")
+        resolve_body("yeadon:")
     with pytest.raises(ValueError, match="does not exist"):
-        resolve("yeadon:/nonexistent/x.txt")
+        resolve_body("yeadon:/nonexistent/x.txt")
 
 
 def test_bad_source():

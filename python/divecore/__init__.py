@@ -25,7 +25,7 @@ from ._core import (
     solid_angle,
     somersault_angle,
 )
-from .bodies import (
+from .body import (
     Cuboid,
     Cylinder,
     Sphere,

@@ -34,7 +34,7 @@ def _finite(text: str) -> float:
 
 
 def _body(args: argparse.Namespace):
-    from .bodies import resolve_body
+    from .body import resolve_body
 
     return resolve_body(args.body)
 

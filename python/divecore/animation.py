@@ -43,7 +43,7 @@ import numpy as np
 
 from . import _checks, _core
 from ._core import Body
-from .bodies import resolve_body
+from .body import resolve_body
 from .body_figures import pose
 
 __all__ = ["FORMATS", "Frame", "animate", "frame_times", "frames"]

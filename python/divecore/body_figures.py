@@ -49,7 +49,7 @@ import numpy as np
 from . import _checks
 from ._core import Body
 from ._plotting import FORMATS, SHAPES, _add_3d, _figure
-from .bodies import resolve_body
+from .body import resolve_body
 
 __all__ = [
     "BODY_FIGURES",

@@ -9,7 +9,7 @@ from typing import Any
 
 from . import _checks, _core
 from ._core import Body, DiveImpossible
-from .bodies import resolve_body
+from .body import resolve_body
 from .tables import Column, Table
 
 __all__ = ["DiveImpossible", "DiveResult", "build_dive", "kick_timing_energies"]

@@ -9,7 +9,7 @@ import numpy as np
 
 from . import _checks, _core
 from ._core import Body, SequenceSummary, Stage
-from .bodies import resolve_body
+from .body import resolve_body
 
 __all__ = ["Trajectory", "run", "trajectory"]
 

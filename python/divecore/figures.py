@@ -24,7 +24,7 @@ import numpy as np
 from . import _core
 from ._core import Body, RigidOrbit
 from ._plotting import FORMATS, SHAPES, _add_3d, _figure
-from .bodies import resolve_body
+from .body import resolve_body
 from .body_figures import BODY_FIGURES
 
 __all__ = [

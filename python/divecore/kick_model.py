@@ -93,8 +93,8 @@ def _check_n(n) -> int:
 
 
 def _check_body(body) -> Body:
-    """None or 'frohlich' (the default model), a file, a dict or a Body (divecore.bodies.resolve_body)."""
-    from .bodies import resolve_body
+    """None or 'frohlich' (the default model), a file, a dict or a Body (divecore.body.resolve_body)."""
+    from .body import resolve_body
 
     return resolve_body(body)
 

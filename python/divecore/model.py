@@ -10,7 +10,7 @@ import numpy as np
 
 from . import _checks
 from ._core import Body
-from .bodies import resolve_body
+from .body import resolve_body
 
 __all__ = ["ModelSummary", "model_summary"]
 

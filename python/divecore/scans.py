@@ -16,7 +16,7 @@ import numpy as np
 
 from . import _checks, _core
 from ._core import Body, Stage
-from .bodies import resolve_body
+from .body import resolve_body
 from .dynamics import _stages
 
 __all__ = ["ScanResult", "scan", "scan_e5"]

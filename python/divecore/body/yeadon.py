@@ -1,4 +1,4 @@
-"""The paper's three-segment body built from an athlete's measurements with yeadon (issue #8).
+"""The paper's three-segment body built from an athlete's measurements with yeadon.
 
 ``body_from_yeadon(source)`` takes a ``yeadon.Human`` or the path of a yeadon measurement file
 (e.g. yeadon's sample ``male1.txt``) and returns a ``divecore.Body`` with the segments of sec:model:
@@ -12,7 +12,7 @@ body x axis), shape (0, 0) = DD (arms down by the sides), (pi, pi) = UU (arms st
 
 Frames
 ------
-Ours (sec:model, app:modelparameters, ``bodies.frohlich_parts``): x forward, y to the athlete's
+Ours (sec:model, app:modelparameters, ``divecore.body.frohlich_parts``): x forward, y to the athlete's
 left (the left shoulder at +y), z up along the body. Yeadon's human frame (default pose): x to the
 athlete's left (A1, the left upper arm, is at +x), z up, and therefore -- it is right-handed -- y
 *backward*. So  ours = YEADON_TO_BODY @ yeadon  with ours_x = -yeadon_y, ours_y = yeadon_x,
@@ -25,16 +25,18 @@ Built from yeadon's *default* pose (all 21 CFG angles zero: arms down, our DD), 
 another pose is copied and reset to. Each segment's centre of mass and inertia are taken in the
 pelvis frame from yeadon's segment-relative data (``rel_center_of_mass``, ``rel_inertia``,
 ``pos``, ``rot_mat``) with the correct rotation  I = R I_rel R^T  -- yeadon's own global segment
-inertia uses R^T I R (issue #8) and is wrong in any but the default pose, where R = 1 and both
-agree. Round-off below ``ROUND_OFF`` (1e-12 of the trace in products of inertia, 1e-12 m in the
-joint vectors) is set to exactly zero. Segments are combined by the parallel-axis theorem (``bodies.combine``); each segment frame
-is ours translated to its centre of mass (full inertia tensor kept; for a left/right symmetric
-yeadon human it is diagonal). The shoulder joints are yeadon's A1 / B1 origins (``pos``):
+inertia uses R^T I R and is wrong in any but the default pose, where R = 1 and both agree.
+Round-off below ``ROUND_OFF`` (1e-12 of the trace in products of inertia, 1e-12 m in the joint
+vectors) is set to exactly zero. Segments are combined by the parallel-axis theorem
+(``divecore.body.combine``); each segment frame is ours translated to its centre of mass (full
+inertia tensor kept; for a left/right symmetric yeadon human it is diagonal). The shoulder joints
+are yeadon's A1 / B1 origins (``pos``):
 joint_on_parent = shoulder - trunk centre, joint_on_self = shoulder - arm centre.
 
-``resolve("yeadon:PATH")`` is the hook for ``bodies.resolve_body`` (spec string "yeadon:PATH").
+``divecore.body.resolve_body("yeadon:PATH")`` reads a measurement file through ``body_from_yeadon``.
 
-yeadon is an optional dependency (``pip install 'divecore[yeadon]'``), imported lazily.
+yeadon is an optional dependency (``pip install 'divecore[yeadon]'``), imported only when a body is
+built: importing this module does not import it.
 """
 
 from __future__ import annotations
@@ -46,19 +48,18 @@ from typing import Any
 
 import numpy as np
 
-from ._core import Body
-from .bodies import body_from_dict, combine
+from .._core import Body
+from .files import body_from_dict
+from .solids import combine
 
 __all__ = [
     "ARM_SEGMENTS",
     "ROUND_OFF",
-    "SPEC_PREFIX",
     "TRUNK_SEGMENTS",
     "YEADON_TO_BODY",
     "body_dict_from_yeadon",
     "body_from_yeadon",
     "load_yeadon_human",
-    "resolve",
     "yeadon_segment_data",
 ]
 
@@ -68,9 +69,6 @@ YEADON_TO_BODY = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
 #: yeadon segment label prefixes (before the ':') of each of our segments
 TRUNK_SEGMENTS = ("P", "T", "C", "J1", "J2", "K1", "K2")
 ARM_SEGMENTS = {"left_arm": ("A1", "A2"), "right_arm": ("B1", "B2")}
-
-#: the spec-string prefix understood by ``resolve``
-SPEC_PREFIX = "yeadon:"
 
 _MISSING = "bodies from measurements need yeadon: pip install 'divecore[yeadon]'"
 
@@ -172,7 +170,7 @@ def _clean_vec(v: np.ndarray) -> np.ndarray:
 def body_dict_from_yeadon(
     source: Any, *, name: str | None = None, symmetric: bool = True, density_set: str = "Dempster"
 ) -> dict[str, Any]:
-    """The body-file dict (``bodies.BODY_SCHEMA``, SI units) of ``body_from_yeadon(source)``, with
+    """The body-file dict (``divecore.body.BODY_SCHEMA``, SI units) of ``body_from_yeadon(source)``, with
     ``name`` (default: the file's stem, or "yeadon") and a description; ``save_body``-compatible
     via ``body_from_dict``."""
     h = _human(source, symmetric, density_set)
@@ -192,10 +190,11 @@ def body_dict_from_yeadon(
             "axis": [1.0, 0.0, 0.0], "direction": direction, "coordinate": coord,
         })
     if name is None:
-        name = os.path.splitext(os.path.basename(os.fspath(source)))[0] if isinstance(source, (str, os.PathLike)) else "yeadon"
+        is_path = isinstance(source, (str, os.PathLike))
+        name = os.path.splitext(os.path.basename(os.fspath(source)))[0] if is_path else "yeadon"
     return {
         "format": "divecore-body", "version": 1, "name": name,
-        "description": "three-segment body from yeadon's default pose (divecore.yeadon_body)",
+        "description": "three-segment body from yeadon's default pose (divecore.body.yeadon)",
         "units": {"mass": "kg", "length": "m", "inertia": "kg m^2"},
         "coordinates": ["alpha_l", "alpha_r"], "segments": segs,
     }
@@ -208,20 +207,9 @@ def body_from_yeadon(
     ``yeadon.Human`` (any pose: its default pose is used) or a yeadon measurement-file path.
     ``name`` labels error messages (a Body carries no name; ``body_dict_from_yeadon`` keeps it).
     ``symmetric`` / ``density_set``: yeadon's options when reading a file. Validated like a body
-    file (``bodies.body_from_dict``). Raises ImportError when yeadon is not installed."""
+    file (``divecore.body.body_from_dict``). Raises ImportError when yeadon is not installed."""
     d = body_dict_from_yeadon(source, name=name, symmetric=symmetric, density_set=density_set)
     try:
         return body_from_dict(d)
     except ValueError as e:
         raise ValueError(f"yeadon body {d['name']!r}: {e}") from None
-
-
-def resolve(spec: str) -> Body:
-    """The Body of a spec string "yeadon:PATH" (PATH a yeadon measurement file), for
-    ``bodies.resolve_body``. ValueError for any other string."""
-    if not isinstance(spec, str) or not spec.strip().lower().startswith(SPEC_PREFIX):
-        raise ValueError(f"body: expected a spec 'yeadon:PATH', got {spec!r}")
-    path = spec.strip()[len(SPEC_PREFIX):].strip()
-    if not path:
-        raise ValueError("body: 'yeadon:' needs the path of a measurement file, e.g. 'yeadon:male1.txt'")
-    return body_from_yeadon(os.path.expanduser(path))

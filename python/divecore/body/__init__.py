@@ -1,0 +1,66 @@
+"""Body models beyond Appendix A, pure Python + numpy producing the core's ``divecore.Segment`` and
+``divecore.Body`` (SI units: kg, m, kg m^2).
+
+* ``solids``: uniform solids (``Sphere``, ``Cuboid``, ``Cylinder``, ``TruncatedCone``, ``Stadium``,
+  ``StadiumSolid``), ``combine`` (parallel-axis theorem) and ``segment_from_parts``;
+* ``frohlich``: Frohlich's twelve parts of tab:dimensions (``frohlich_parts``) and the paper's three
+  segments rebuilt from them (``frohlich_from_parts``);
+* ``files``: the body file (JSON, TOML read too) and its JSON Schema ``BODY_SCHEMA``;
+* ``yeadon``: ``body_from_yeadon``, an athlete's measurements through the optional yeadon package
+  (imported only when called);
+* ``registry``: ``resolve_body``, the one place that turns a spec (None, a name, a file, a dict, a
+  Body) into a Body, and the table of named bodies.
+
+Modules depend in this order only: solids <- frohlich, files <- yeadon <- registry.
+"""
+
+from .files import (
+    ANGLE_UNITS,
+    BODY_FORMAT,
+    BODY_FORMAT_VERSION,
+    BODY_SCHEMA,
+    INERTIA_UNITS,
+    LENGTH_UNITS,
+    MASS_UNITS,
+    body_from_dict,
+    body_to_dict,
+    load_body,
+    save_body,
+    validate_body_dict,
+)
+from .frohlich import FROHLICH_TABLE, frohlich_from_parts, frohlich_parts
+from .registry import DEFAULT_BODY, NAMED_BODIES, resolve_body
+from .solids import Cuboid, Cylinder, Solid, Sphere, Stadium, StadiumSolid, TruncatedCone, combine, segment_from_parts
+from .yeadon import body_dict_from_yeadon, body_from_yeadon
+
+__all__ = [
+    "ANGLE_UNITS",
+    "BODY_FORMAT",
+    "BODY_FORMAT_VERSION",
+    "BODY_SCHEMA",
+    "DEFAULT_BODY",
+    "FROHLICH_TABLE",
+    "INERTIA_UNITS",
+    "LENGTH_UNITS",
+    "MASS_UNITS",
+    "NAMED_BODIES",
+    "Cuboid",
+    "Cylinder",
+    "Solid",
+    "Sphere",
+    "Stadium",
+    "StadiumSolid",
+    "TruncatedCone",
+    "body_dict_from_yeadon",
+    "body_from_dict",
+    "body_from_yeadon",
+    "body_to_dict",
+    "combine",
+    "frohlich_from_parts",
+    "frohlich_parts",
+    "load_body",
+    "resolve_body",
+    "save_body",
+    "segment_from_parts",
+    "validate_body_dict",
+]

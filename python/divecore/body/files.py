@@ -1,0 +1,427 @@
+"""The body file: a documented JSON (or TOML) format with explicit units, and its JSON Schema.
+
+``body_to_dict`` / ``body_from_dict`` convert between a ``divecore.Body`` and the file's dict,
+``save_body`` / ``load_body`` write (JSON) and read (JSON or TOML) files, ``validate_body_dict``
+checks a dict and normalises it to SI units, and ``BODY_SCHEMA`` is the format's JSON Schema.
+A file's content errors are ValueErrors naming the field, e.g.
+``segments[1] ('left_arm').inertia: not positive definite``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from .. import _checks
+from .._core import Body, Segment
+
+__all__ = [
+    "ANGLE_UNITS",
+    "BODY_FORMAT",
+    "BODY_FORMAT_VERSION",
+    "BODY_SCHEMA",
+    "INERTIA_UNITS",
+    "LENGTH_UNITS",
+    "MASS_UNITS",
+    "body_from_dict",
+    "body_to_dict",
+    "load_body",
+    "save_body",
+    "validate_body_dict",
+]
+
+BODY_FORMAT = "divecore-body"
+BODY_FORMAT_VERSION = 1
+
+#: accepted units and their factor to SI; anything else is rejected with a ValueError
+MASS_UNITS = {"kg": 1.0, "g": 1e-3}
+LENGTH_UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
+ANGLE_UNITS = {"rad": 1.0, "deg": math.pi / 180}
+INERTIA_UNITS = {"kg m^2": 1.0, "kg cm^2": 1e-4, "g cm^2": 1e-7, "kg mm^2": 1e-6, "g mm^2": 1e-9}
+_INERTIA_ALIASES = {"kg m2": "kg m^2", "kg*m^2": "kg m^2", "kg.m^2": "kg m^2", "kg·m²": "kg m^2", "kg m²": "kg m^2"}
+
+_VEC3 = {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3}
+
+#: JSON Schema (draft 2020-12) of a body file; ``validate_body_dict`` checks this and more
+#: (unique names, parents listed before children, positive-definite inertias, triangle inequality).
+BODY_SCHEMA: dict[str, Any] = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "$id": "https://divecore.invalid/schemas/body-1.json",
+    "title": "divecore body model",
+    "description": (
+        "A tree of rigid segments. Segment 0 is the trunk (no parent); its frame is the body frame. "
+        "Each segment's frame has its origin at the segment's centre of mass. A child's joint is at "
+        "joint_on_parent (parent frame, from the parent's centre of mass) = joint_on_self (own "
+        "frame, from its own centre of mass); its frame is rotated relative to the parent's by "
+        "R_axis(direction * coordinate)."
+    ),
+    "type": "object",
+    "required": ["units", "segments", "coordinates"],
+    "properties": {
+        "format": {"const": BODY_FORMAT},
+        "version": {"const": BODY_FORMAT_VERSION},
+        "name": {"type": "string"},
+        "description": {"type": "string"},
+        "units": {
+            "type": "object",
+            "required": ["mass", "length", "inertia"],
+            "properties": {
+                "mass": {"enum": sorted(MASS_UNITS)},
+                "length": {"enum": sorted(LENGTH_UNITS)},
+                "inertia": {"enum": sorted(INERTIA_UNITS) + sorted(_INERTIA_ALIASES)},
+                "angle": {"enum": sorted(ANGLE_UNITS), "description": "of ranges; default rad"},
+            },
+            "additionalProperties": False,
+        },
+        "coordinates": {"type": "array", "items": {"type": "string", "minLength": 1}, "uniqueItems": True},
+        "ranges": {
+            "type": "object",
+            "description": "[lower, upper] of a coordinate (units.angle); a coordinate not listed has [0, pi]",
+            "additionalProperties": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2},
+        },
+        "segments": {
+            "type": "array",
+            "minItems": 1,
+            "items": {
+                "type": "object",
+                "required": ["name", "mass", "inertia"],
+                "properties": {
+                    "name": {"type": "string", "minLength": 1},
+                    "mass": {"type": "number", "exclusiveMinimum": 0},
+                    "inertia": {
+                        "description": "about the centre of mass in the segment frame: principal "
+                        "moments [Ixx, Iyy, Izz] or a symmetric 3x3 matrix",
+                        "oneOf": [
+                            _VEC3,
+                            {"type": "array", "items": _VEC3, "minItems": 3, "maxItems": 3},
+                        ],
+                    },
+                    "parent": {"type": ["string", "null"], "description": "name; null/absent for segment 0 only"},
+                    "joint_on_parent": _VEC3,
+                    "joint_on_self": _VEC3,
+                    "axis": _VEC3,
+                    "direction": {"enum": [1, -1]},
+                    "coordinate": {"type": "string", "description": "a name from coordinates"},
+                },
+                "additionalProperties": False,
+            },
+        },
+    },
+    "additionalProperties": False,
+}
+
+_SEGMENT_KEYS = set(BODY_SCHEMA["properties"]["segments"]["items"]["properties"])
+_TOP_KEYS = set(BODY_SCHEMA["properties"])
+
+
+def _vec3(field: str, v: Any) -> np.ndarray:
+    try:
+        a = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{field}: must be 3 numbers, got {v!r}") from None
+    if isinstance(v, (str, bytes)) or a.shape != (3,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"{field}: must be 3 finite numbers, got {v!r}")
+    return a
+
+
+def _number(field: str, v: Any) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise ValueError(f"{field}: must be a finite number, got {v!r}")
+    return float(v)
+
+
+def _inertia(field: str, v: Any) -> np.ndarray:
+    try:
+        a = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{field}: must be 3 principal moments or a 3x3 matrix, got {v!r}") from None
+    if a.shape == (3,):
+        a = np.diag(a)
+    if a.shape != (3, 3) or not np.all(np.isfinite(a)):
+        raise ValueError(f"{field}: must be 3 principal moments or a 3x3 matrix of finite numbers, got {v!r}")
+    scale = max(float(np.max(np.abs(a))), 1e-300)
+    if np.max(np.abs(a - a.T)) > 1e-12 * scale:
+        raise ValueError(f"{field}: the 3x3 inertia must be symmetric")
+    w = np.linalg.eigvalsh(0.5 * (a + a.T))
+    if not w[0] > 0:
+        raise ValueError(f"{field}: not positive definite (principal moments {w.tolist()})")
+    if w[2] > w[0] + w[1] * (1 + 1e-12):
+        raise ValueError(
+            f"{field}: principal moments {w.tolist()} violate the triangle inequality "
+            "(the largest exceeds the sum of the other two): no mass distribution has them"
+        )
+    return a
+
+
+def _ranges(ranges: Any, coords: list[str], factor: float) -> dict[str, list[float]]:
+    if not isinstance(ranges, Mapping):
+        raise ValueError(f"ranges: must be a mapping of coordinate name to [lower, upper], got {ranges!r}")
+    out = {}
+    for name, r in ranges.items():
+        if name not in coords:
+            raise ValueError(f"ranges: unknown coordinate {name!r}; known: {list(coords)}")
+        field = f"ranges.{name}"
+        if not isinstance(r, (list, tuple)) or len(r) != 2:
+            raise ValueError(f"{field}: must be [lower, upper], got {r!r}")
+        lower, upper = (_number(field, v) * factor for v in r)
+        if not lower < upper:
+            raise ValueError(f"{field}: lower = {r[0]!r} must be below upper = {r[1]!r}")
+        out[name] = [lower, upper]
+    return out
+
+
+def _unit(field: str, table: Mapping[str, float], value: Any, aliases: Mapping[str, str] | None = None) -> float:
+    if not isinstance(value, str):
+        raise ValueError(f"{field}: must be a string unit, one of {sorted(table)}, got {value!r}")
+    key = " ".join(value.strip().split())
+    if aliases:
+        key = aliases.get(key, key)
+    if key not in table:
+        raise ValueError(f"{field}: unknown unit {value!r}; use one of {sorted(table)}")
+    return table[key]
+
+
+def validate_body_dict(d: Any) -> dict[str, Any]:
+    """Check a body dict (as read from a file) and return it normalised to SI units: every segment
+    with all keys, inertia as a 3x3 list, parent None for segment 0. Raises ValueError naming the
+    field (e.g. ``segments[1] ('left_arm').inertia``) for a missing field, an unknown key, an
+    unknown unit, a non-positive mass, an inertia that is not symmetric / positive definite / within
+    the triangle inequality, a duplicate name, an unknown or later-listed parent, an unknown
+    coordinate, a direction other than +-1, or a coordinate that drives no joint.
+
+    Units: mass kg or g, length m, cm or mm, inertia kg m^2, kg cm^2, g cm^2, kg mm^2, g mm^2
+    are converted to SI; any other unit is rejected."""
+    if not isinstance(d, Mapping):
+        raise ValueError(f"body: must be a mapping (JSON object), got {type(d).__name__}")
+    for key in ("units", "segments", "coordinates"):
+        if key not in d:
+            raise ValueError(f"body: missing required field {key!r}")
+    extra = set(d) - _TOP_KEYS
+    if extra:
+        raise ValueError(f"body: unknown field(s) {sorted(extra)}; allowed: {sorted(_TOP_KEYS)}")
+    if "format" in d and d["format"] != BODY_FORMAT:
+        raise ValueError(f"format: must be {BODY_FORMAT!r}, got {d['format']!r}")
+    if "version" in d and d["version"] != BODY_FORMAT_VERSION:
+        raise ValueError(f"version: only version {BODY_FORMAT_VERSION} is supported, got {d['version']!r}")
+    units = d["units"]
+    if not isinstance(units, Mapping):
+        raise ValueError("units: must be a mapping with mass, length and inertia")
+    for key in ("mass", "length", "inertia"):
+        if key not in units:
+            raise ValueError(f"units: missing required field 'units.{key}'")
+    extra = set(units) - {"mass", "length", "inertia", "angle"}
+    if extra:
+        raise ValueError(f"units: unknown field(s) {sorted(extra)}")
+    fa = _unit("units.angle", ANGLE_UNITS, units.get("angle", "rad"))
+    fm = _unit("units.mass", MASS_UNITS, units["mass"])
+    fl = _unit("units.length", LENGTH_UNITS, units["length"])
+    fi = _unit("units.inertia", INERTIA_UNITS, units["inertia"], _INERTIA_ALIASES)
+
+    coords = d["coordinates"]
+    if not isinstance(coords, (list, tuple)) or not all(isinstance(c, str) and c for c in coords):
+        raise ValueError(f"coordinates: must be a list of non-empty names, got {coords!r}")
+    if len(set(coords)) != len(coords):
+        raise ValueError(f"coordinates: duplicate names in {list(coords)!r}")
+    segs = d["segments"]
+    if not isinstance(segs, (list, tuple)) or not segs:
+        raise ValueError("segments: must be a non-empty list")
+    names: list[str] = []
+    out_segs = []
+    used: set[str] = set()
+    for k, s in enumerate(segs):
+        where = f"segments[{k}]"
+        if not isinstance(s, Mapping):
+            raise ValueError(f"{where}: must be a mapping")
+        if "name" not in s:
+            raise ValueError(f"{where}: missing required field 'name'")
+        name = s["name"]
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"{where}.name: must be a non-empty string, got {name!r}")
+        where = f"segments[{k}] ({name!r})"
+        if name in names:
+            raise ValueError(f"{where}.name: duplicate segment name")
+        extra = set(s) - _SEGMENT_KEYS
+        if extra:
+            raise ValueError(f"{where}: unknown field(s) {sorted(extra)}; allowed: {sorted(_SEGMENT_KEYS)}")
+        for key in ("mass", "inertia"):
+            if key not in s:
+                raise ValueError(f"{where}: missing required field {key!r}")
+        mass = _number(f"{where}.mass", s["mass"]) * fm
+        if not mass > 0:
+            raise ValueError(f"{where}.mass: must be positive, got {s['mass']!r}")
+        inertia = _inertia(f"{where}.inertia", s["inertia"]) * fi
+        parent = s.get("parent")
+        seg: dict[str, Any] = {"name": name, "mass": mass, "inertia": inertia.tolist()}
+        if k == 0:
+            if parent is not None:
+                raise ValueError(f"{where}.parent: segment 0 is the trunk and has no parent, got {parent!r}")
+            for key in ("joint_on_parent", "joint_on_self", "axis", "direction", "coordinate"):
+                if key in s:
+                    raise ValueError(f"{where}.{key}: segment 0 has no joint")
+            seg.update(parent=None, joint_on_parent=[0.0] * 3, joint_on_self=[0.0] * 3, axis=[1.0, 0.0, 0.0],
+                       direction=1, coordinate=None)
+        else:
+            if parent is None:
+                raise ValueError(f"{where}: missing required field 'parent' (only segment 0 has none)")
+            if not isinstance(parent, str):
+                raise ValueError(f"{where}.parent: must be a segment name, got {parent!r}")
+            if parent not in names:
+                if any(isinstance(t, Mapping) and t.get("name") == parent for t in segs):
+                    raise ValueError(f"{where}.parent: {parent!r} must be listed before {name!r}")
+                raise ValueError(f"{where}.parent: unknown segment {parent!r}; known: {names}")
+            for key in ("joint_on_parent", "joint_on_self", "axis", "coordinate"):
+                if key not in s:
+                    raise ValueError(f"{where}: missing required field {key!r}")
+            axis = _vec3(f"{where}.axis", s["axis"])
+            if not np.linalg.norm(axis) > 0:
+                raise ValueError(f"{where}.axis: must be non-zero")
+            direction = s.get("direction", 1)
+            if isinstance(direction, bool) or direction not in (1, -1):
+                raise ValueError(f"{where}.direction: must be 1 or -1, got {direction!r}")
+            coord = s["coordinate"]
+            if coord not in coords:
+                raise ValueError(f"{where}.coordinate: unknown coordinate {coord!r}; known: {list(coords)}")
+            used.add(coord)
+            seg.update(
+                parent=parent,
+                joint_on_parent=(_vec3(f"{where}.joint_on_parent", s["joint_on_parent"]) * fl).tolist(),
+                joint_on_self=(_vec3(f"{where}.joint_on_self", s["joint_on_self"]) * fl).tolist(),
+                axis=axis.tolist(),
+                direction=int(direction),
+                coordinate=coord,
+            )
+        names.append(name)
+        out_segs.append(seg)
+    unused = [c for c in coords if c not in used]
+    if unused:
+        raise ValueError(f"coordinates: {unused} drive(s) no joint")
+    out = {"format": BODY_FORMAT, "version": BODY_FORMAT_VERSION,
+           "units": {"mass": "kg", "length": "m", "inertia": "kg m^2"},
+           "coordinates": list(coords), "segments": out_segs}
+    if "ranges" in d:
+        out["ranges"] = _ranges(d["ranges"], coords, fa)
+    for key in ("name", "description"):
+        if key in d:
+            if not isinstance(d[key], str):
+                raise ValueError(f"{key}: must be a string")
+            out[key] = d[key]
+    return out
+
+
+def body_from_dict(d: Mapping[str, Any]) -> Body:
+    """A Body from a dict in the body-file format (see ``BODY_SCHEMA``), validated first::
+
+        {"format": "divecore-body", "version": 1,
+         "units": {"mass": "kg", "length": "m", "inertia": "kg m^2"},
+         "coordinates": ["alpha_l", "alpha_r"],
+         "segments": [
+           {"name": "trunk", "mass": 66.319, "inertia": [14.204, 13.867, 0.612]},
+           {"name": "left_arm", "mass": 4.66, "inertia": [0.176, 0.176, 0.005], "parent": "trunk",
+            "joint_on_parent": [0, 0.2, 0.5196], "joint_on_self": [0, 0, 0.3647],
+            "axis": [1, 0, 0], "direction": 1, "coordinate": "alpha_l"}, ...]}
+
+    ``inertia`` is about the segment's centre of mass in its own frame: 3 principal moments or a
+    symmetric 3x3 matrix."""
+    n = validate_body_dict(d)
+    names = [s["name"] for s in n["segments"]]
+    coords = n["coordinates"]
+    segs = []
+    for s in n["segments"]:
+        segs.append(
+            Segment(
+                s["name"],
+                s["mass"],
+                np.asarray(s["inertia"], dtype=float),
+                parent=-1 if s["parent"] is None else names.index(s["parent"]),
+                joint_on_parent=np.asarray(s["joint_on_parent"], dtype=float),
+                joint_on_self=np.asarray(s["joint_on_self"], dtype=float),
+                axis=np.asarray(s["axis"], dtype=float),
+                direction=float(s["direction"]),
+                coordinate=-1 if s["coordinate"] is None else coords.index(s["coordinate"]),
+            )
+        )
+    default = (0.0, math.pi)
+    ranges = [tuple(n.get("ranges", {}).get(c, default)) for c in coords]
+    try:
+        return Body(segs, list(coords), ranges)
+    except ValueError as e:  # the core's own checks, e.g. a joint it cannot build
+        raise ValueError(f"body: {e}") from None
+
+
+def body_to_dict(body: Body, *, name: str | None = None) -> dict[str, Any]:
+    """The body-file dict of a Body (SI units; diagonal inertias written as 3 moments, others as
+    3x3). Floats are kept exactly: JSON round trips are bit-exact."""
+    if not isinstance(body, Body):
+        raise TypeError(f"body must be a divecore.Body, got {type(body).__name__}")
+    if name is not None:
+        _checks.text("name", name)
+    segs = body.segments
+    coords = list(body.coordinates)
+    out_segs = []
+    for s in segs:
+        I = np.asarray(s.inertia, dtype=float)
+        off = I - np.diag(np.diag(I))
+        inertia = [float(x) for x in np.diag(I)] if not np.any(off) else [[float(x) for x in row] for row in I]
+        e: dict[str, Any] = {"name": s.name, "mass": float(s.mass), "inertia": inertia}
+        if s.parent >= 0:
+            e.update(
+                parent=segs[s.parent].name,
+                joint_on_parent=[float(x) for x in s.joint_on_parent],
+                joint_on_self=[float(x) for x in s.joint_on_self],
+                axis=[float(x) for x in s.axis],
+                direction=int(s.direction),
+                coordinate=coords[s.coordinate],
+            )
+        out_segs.append(e)
+    d: dict[str, Any] = {"format": BODY_FORMAT, "version": BODY_FORMAT_VERSION}
+    if name is not None:
+        d["name"] = name
+    d.update(units={"mass": "kg", "length": "m", "inertia": "kg m^2"}, coordinates=coords, segments=out_segs)
+    ranges = {c: [float(lo), float(hi)] for c, (lo, hi) in zip(coords, body.ranges) if (lo, hi) != (0.0, math.pi)}
+    if ranges:
+        d["ranges"] = ranges
+    return d
+
+
+def save_body(body: Body, path: str | os.PathLike, *, name: str | None = None) -> None:
+    """Write a body file (JSON only; TOML is read-only here)."""
+    p = os.fspath(path)
+    if not p.lower().endswith(".json"):
+        raise ValueError(f"path: body files are written as .json (TOML is read-only), got {p!r}")
+    data = body_to_dict(body, name=name)  # checked before the file is touched
+    with open(p, "w", encoding="utf-8") as f:
+        json.dump(data, f, indent=2)
+        f.write("\n")
+
+
+def load_body(path: str | os.PathLike) -> Body:
+    """Read a body file: .json, or .toml when ``tomllib`` is available (Python >= 3.11). In TOML the
+    trunk's ``parent`` is omitted (TOML has no null) and segments are ``[[segments]]`` tables."""
+    p = os.fspath(path)
+    low = p.lower()
+    if low.endswith(".json"):
+        with open(p, encoding="utf-8") as f:
+            try:
+                d = json.load(f)
+            except json.JSONDecodeError as e:
+                raise ValueError(f"{p}: not valid JSON: {e}") from None
+    elif low.endswith(".toml"):
+        try:
+            import tomllib
+        except ImportError:  # pragma: no cover - Python < 3.11
+            raise ValueError(f"{p}: TOML body files need Python >= 3.11 (tomllib); use JSON") from None
+        with open(p, "rb") as f:
+            try:
+                d = tomllib.load(f)
+            except tomllib.TOMLDecodeError as e:
+                raise ValueError(f"{p}: not valid TOML: {e}") from None
+    else:
+        raise ValueError(f"path: a body file must end in .json or .toml, got {p!r}")
+    try:
+        return body_from_dict(d)
+    except ValueError as e:
+        raise ValueError(f"{p}: {e}") from None

@@ -1,0 +1,95 @@
+"""``resolve_body``: the one place that turns a body spec into a ``divecore.Body``.
+
+A spec is None (the default body), a name of ``NAMED_BODIES`` ("frohlich", "frohlich-parts", or
+"yeadon:PATH" for a name that takes an argument), a Body, a dict in the body-file format or the path
+of a .json / .toml body file. The table's descriptions are the CLI's ``--body`` help too.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Callable, Mapping, NamedTuple, Optional
+
+from .._core import Body
+from .files import body_from_dict, load_body
+from .frohlich import frohlich_from_parts
+from .yeadon import body_from_yeadon
+
+__all__ = ["DEFAULT_BODY", "NAMED_BODIES", "NamedBody", "body_help", "resolve_body"]
+
+
+class NamedBody(NamedTuple):
+    """A body by name: its factory (called with the argument's text when ``argument`` is set, as in
+    "yeadon:PATH", else with nothing) and a one-line description."""
+
+    factory: Callable[..., Body]
+    description: str
+    argument: Optional[str] = None
+
+    def usage(self, name: str) -> str:
+        return name if self.argument is None else f"{name}:{self.argument}"
+
+
+def _from_yeadon(path: str) -> Body:
+    path = path.strip()
+    if not path:
+        raise ValueError("body: 'yeadon:' needs the path of a measurement file, e.g. 'yeadon:male1.txt'")
+    return body_from_yeadon(os.path.expanduser(path))
+
+
+#: the bodies known by name (lower case; a spec's case and surrounding blanks do not matter)
+NAMED_BODIES: dict[str, NamedBody] = {
+    "frohlich": NamedBody(Body.frohlich, "the paper's Appendix A model, the default"),
+    "frohlich-parts": NamedBody(frohlich_from_parts, "Frohlich's twelve parts of tab:dimensions, unrounded"),
+    "yeadon": NamedBody(_from_yeadon, "an athlete's measurement file in yeadon's format, needs divecore[yeadon]",
+                        argument="PATH"),
+}
+
+#: the body meant by ``resolve_body(None)``
+DEFAULT_BODY = "frohlich"
+
+
+def _names() -> str:
+    return ", ".join(entry.usage(name) for name, entry in NAMED_BODIES.items())
+
+
+def body_help() -> str:
+    """The CLI's ``--body`` help: every named body with its description, and files."""
+    named = ", ".join(f"{entry.usage(name)} ({entry.description})" for name, entry in NAMED_BODIES.items())
+    return f"body model: {named}, or a .json/.toml body file"
+
+
+def _named(spec: str) -> Optional[Body]:
+    """The Body of a name in ``NAMED_BODIES`` ("name" or "name:argument"), None if ``spec`` is none."""
+    key = spec.strip()
+    entry = NAMED_BODIES.get(key.lower())
+    if entry is not None and entry.argument is None:
+        return entry.factory()
+    head, colon, argument = key.partition(":")
+    entry = NAMED_BODIES.get(head.strip().lower())
+    if colon and entry is not None and entry.argument is not None:
+        return entry.factory(argument)
+    return None
+
+
+def resolve_body(spec: Any = None) -> Body:
+    """The Body meant by ``spec``: None (``DEFAULT_BODY``, the paper's Appendix A model), a name of
+    ``NAMED_BODIES`` ("frohlich", "frohlich-parts" = ``frohlich_from_parts()``, "yeadon:PATH" = an
+    athlete's measurements through ``body_from_yeadon``), a Body (returned as is), a dict in the
+    body-file format, or a path (str or os.PathLike) to a .json / .toml body file."""
+    if spec is None:
+        return NAMED_BODIES[DEFAULT_BODY].factory()
+    if isinstance(spec, Body):
+        return spec
+    if isinstance(spec, Mapping):
+        return body_from_dict(spec)
+    if isinstance(spec, (str, os.PathLike)):
+        if isinstance(spec, str):
+            body = _named(spec)
+            if body is not None:
+                return body
+        s = os.fspath(spec)
+        if os.path.isfile(s):
+            return load_body(s)
+        raise ValueError(f"body: {s!r} is neither a body name ({_names()}) nor an existing .json/.toml file")
+    raise TypeError(f"body: expected None, a name, a path, a dict or a divecore.Body, got {type(spec).__name__}")
