@@ -440,3 +440,20 @@ def test_resolve_body(tmp_path):
         B.resolve_body({"segments": []})
     with pytest.raises(TypeError, match="expected None, a name, a path"):
         B.resolve_body(3.0)
+
+
+def test_named_bodies_are_one_table():
+    # every name resolves, and the CLI's --body help lists each with its description
+    from divecore.__main__ import build_parser
+
+    help_text = B.registry.body_help()
+    for name, entry in B.NAMED_BODIES.items():
+        assert f"{entry.usage(name)} ({entry.description})" in help_text
+        if entry.argument is None:
+            assert isinstance(B.resolve_body(name), divecore.Body)
+    _same_body(B.resolve_body(None), B.resolve_body(B.DEFAULT_BODY))
+    body_help = [a.help for p in build_parser()._subparsers._group_actions[0].choices.values()
+                 for a in p._actions if "--body" in a.option_strings]
+    assert body_help and all(h == help_text for h in body_help)
+    with pytest.raises(ValueError, match=r"frohlich, frohlich-parts, yeadon:PATH"):
+        B.resolve_body("frohlich:extra")

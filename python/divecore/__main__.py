@@ -161,9 +161,9 @@ def _animate(args: argparse.Namespace) -> str:
 
 
 def _body_option(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--body", default="frohlich",
-                        help="body model: frohlich (the paper's, default), frohlich-parts, yeadon:MEASUREMENTS.txt, "
-                        "or a .json/.toml file")
+    from .body.registry import DEFAULT_BODY, body_help
+
+    parser.add_argument("--body", default=DEFAULT_BODY, help=body_help())
 
 
 def _dive_options(parser: argparse.ArgumentParser, defaults: bool = True) -> None:
