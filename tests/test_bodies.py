@@ -457,3 +457,35 @@ def test_named_bodies_are_one_table():
     assert body_help and all(h == help_text for h in body_help)
     with pytest.raises(ValueError, match=r"frohlich, frohlich-parts, yeadon:PATH"):
         B.resolve_body("frohlich:extra")
+
+
+# ------------------------------------------------------------------------------------------------
+# argument checks: a TypeError for a wrong type, a ValueError naming the argument, value and range
+
+ARGUMENTS = [
+    (lambda: B.Sphere("0.1", mass=1.0), TypeError, "radius must be a real number, got str"),
+    (lambda: B.Sphere(0.1, mass=True), TypeError, "mass must be a real number, got bool"),
+    (lambda: B.Cuboid(1, 1, 0, density=1.0), ValueError, r"z = 0.0 is outside \(0, inf\)"),
+    (lambda: B.TruncatedCone(-0.1, 0.1, 1, mass=1.0), ValueError, r"r0 = -0.1 is outside \[0, inf\)"),
+    (lambda: B.TruncatedCone(0, 0, 1, mass=1.0), ValueError, "r0 = 0 and r1 = 0: at least one radius"),
+    (lambda: B.Cylinder(0.1, 1, axis="w", mass=1.0), ValueError, "axis = 'w' is not one of 'x', 'y', 'z'"),
+    (lambda: B.Cylinder(0.1, 1, axis=2, mass=1.0), TypeError, "axis must be a string, got int"),
+    (lambda: B.Sphere(0.1, mass=1.0, position=(0, 0)), ValueError, r"position must have shape \(3,\)"),
+    (lambda: B.Sphere(0.1, mass=1.0, position=(0, 0, math.inf)), ValueError, r"position = \[0.0, 0.0, inf\] is not finite"),
+    (lambda: B.Sphere(0.1, mass=1.0, rotation="R"), TypeError, "rotation must be"),
+    (lambda: B.Sphere(0.1, mass=1.0, rotation=2 * np.eye(3)), ValueError, "is not a proper rotation"),
+    (lambda: B.combine([(1.0, "c", np.eye(3))]), TypeError, r"combine: parts\[0\].centre must be"),
+    (lambda: B.combine([(0.0, (0, 0, 0), np.eye(3))]), ValueError, r"combine: parts\[0\].mass = 0.0 is outside"),
+    (lambda: B.segment_from_parts(1, [B.Sphere(0.1, mass=1.0)]), TypeError, "name must be a string, got int"),
+    (lambda: B.segment_from_parts("s", [B.Sphere(0.1, mass=1.0)], principal="yes"), TypeError, "principal must be True"),
+    (lambda: B.segment_from_parts("s", [B.Sphere(0.1, mass=1.0)], joint=(0, 0, math.nan)), ValueError,
+     r"joint = \[0.0, 0.0, nan\] is not finite"),
+    (lambda: B.load_body(3), TypeError, "path must be a str or os.PathLike, got int"),
+    (lambda: B.save_body(divecore.Body.frohlich(), b"b.json"), TypeError, "path must be a str or os.PathLike"),
+]
+
+
+@pytest.mark.parametrize("call,error,message", ARGUMENTS, ids=[m[:40] for *_, m in ARGUMENTS])
+def test_argument_checks(call, error, message):
+    with pytest.raises(error, match=message):
+        call()

@@ -118,71 +118,167 @@ _SEGMENT_KEYS = set(BODY_SCHEMA["properties"]["segments"]["items"]["properties"]
 _TOP_KEYS = set(BODY_SCHEMA["properties"])
 
 
-def _vec3(field: str, v: Any) -> np.ndarray:
-    try:
-        a = np.asarray(v, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{field}: must be 3 numbers, got {v!r}") from None
-    if isinstance(v, (str, bytes)) or a.shape != (3,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{field}: must be 3 finite numbers, got {v!r}")
-    return a
+# ---------------------------------------------------------------------------------------------
+# the file's content: each problem a ValueError "FIELD: what is wrong", FIELD the path in the file
+
+
+def _bad(field: str, problem: str) -> ValueError:
+    return ValueError(f"{field}: {problem}")
+
+
+def _mapping(field: str, v: Any, what: str) -> Mapping[str, Any]:
+    if not isinstance(v, Mapping):
+        raise _bad(field, f"must be {what}, got {type(v).__name__}")
+    return v
+
+
+def _required(where: str, m: Mapping[str, Any], keys: tuple[str, ...], note: str = "") -> None:
+    for key in keys:
+        if key not in m:
+            raise _bad(where, f"missing required field {key!r}{note}")
+
+
+def _known(where: str, m: Mapping[str, Any], allowed: set[str]) -> None:
+    extra = set(m) - allowed
+    if extra:
+        raise _bad(where, f"unknown field(s) {sorted(extra)}; allowed: {sorted(allowed)}")
+
+
+def _name(field: str, v: Any) -> str:
+    if not isinstance(v, str) or not v:
+        raise _bad(field, f"must be a non-empty string, got {v!r}")
+    return v
 
 
 def _number(field: str, v: Any) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise ValueError(f"{field}: must be a finite number, got {v!r}")
-    return float(v)
+    """A finite real number (the file's content, so a wrong type is a ValueError too)."""
+    try:
+        x = _checks.real(field, v)
+    except TypeError:
+        x = None
+    if x is None or not math.isfinite(x):
+        raise _bad(field, f"must be a finite number, got {v!r}")
+    return x
+
+
+def _vec3(field: str, v: Any) -> np.ndarray:
+    try:
+        return _checks.finite_array(field, v, (3,))
+    except (TypeError, ValueError):
+        raise _bad(field, f"must be 3 finite numbers, got {v!r}") from None
 
 
 def _inertia(field: str, v: Any) -> np.ndarray:
     try:
-        a = np.asarray(v, dtype=float)
+        a = _checks.finite_array(field, v)
     except (TypeError, ValueError):
-        raise ValueError(f"{field}: must be 3 principal moments or a 3x3 matrix, got {v!r}") from None
-    if a.shape == (3,):
+        a = None
+    if a is not None and a.shape == (3,):
         a = np.diag(a)
-    if a.shape != (3, 3) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{field}: must be 3 principal moments or a 3x3 matrix of finite numbers, got {v!r}")
+    if a is None or a.shape != (3, 3):
+        raise _bad(field, f"must be 3 principal moments or a 3x3 matrix of finite numbers, got {v!r}")
     scale = max(float(np.max(np.abs(a))), 1e-300)
     if np.max(np.abs(a - a.T)) > 1e-12 * scale:
-        raise ValueError(f"{field}: the 3x3 inertia must be symmetric")
+        raise _bad(field, "the 3x3 inertia must be symmetric")
     w = np.linalg.eigvalsh(0.5 * (a + a.T))
     if not w[0] > 0:
-        raise ValueError(f"{field}: not positive definite (principal moments {w.tolist()})")
+        raise _bad(field, f"not positive definite (principal moments {w.tolist()})")
     if w[2] > w[0] + w[1] * (1 + 1e-12):
-        raise ValueError(
-            f"{field}: principal moments {w.tolist()} violate the triangle inequality "
-            "(the largest exceeds the sum of the other two): no mass distribution has them"
-        )
+        raise _bad(field, f"principal moments {w.tolist()} violate the triangle inequality (the largest exceeds "
+                   "the sum of the other two): no mass distribution has them")
     return a
-
-
-def _ranges(ranges: Any, coords: list[str], factor: float) -> dict[str, list[float]]:
-    if not isinstance(ranges, Mapping):
-        raise ValueError(f"ranges: must be a mapping of coordinate name to [lower, upper], got {ranges!r}")
-    out = {}
-    for name, r in ranges.items():
-        if name not in coords:
-            raise ValueError(f"ranges: unknown coordinate {name!r}; known: {list(coords)}")
-        field = f"ranges.{name}"
-        if not isinstance(r, (list, tuple)) or len(r) != 2:
-            raise ValueError(f"{field}: must be [lower, upper], got {r!r}")
-        lower, upper = (_number(field, v) * factor for v in r)
-        if not lower < upper:
-            raise ValueError(f"{field}: lower = {r[0]!r} must be below upper = {r[1]!r}")
-        out[name] = [lower, upper]
-    return out
 
 
 def _unit(field: str, table: Mapping[str, float], value: Any, aliases: Mapping[str, str] | None = None) -> float:
     if not isinstance(value, str):
-        raise ValueError(f"{field}: must be a string unit, one of {sorted(table)}, got {value!r}")
+        raise _bad(field, f"must be a string unit, one of {sorted(table)}, got {value!r}")
     key = " ".join(value.strip().split())
     if aliases:
         key = aliases.get(key, key)
     if key not in table:
-        raise ValueError(f"{field}: unknown unit {value!r}; use one of {sorted(table)}")
+        raise _bad(field, f"unknown unit {value!r}; use one of {sorted(table)}")
     return table[key]
+
+
+def _ranges(ranges: Any, coords: Sequence[str], factor: float) -> dict[str, list[float]]:
+    _mapping("ranges", ranges, "a mapping of coordinate name to [lower, upper]")
+    out = {}
+    for name, r in ranges.items():
+        if name not in coords:
+            raise _bad("ranges", f"unknown coordinate {name!r}; known: {list(coords)}")
+        field = f"ranges.{name}"
+        if not isinstance(r, (list, tuple)) or len(r) != 2:
+            raise _bad(field, f"must be [lower, upper], got {r!r}")
+        lower, upper = (_number(field, v) * factor for v in r)
+        if not lower < upper:
+            raise _bad(field, f"lower = {r[0]!r} must be below upper = {r[1]!r}")
+        out[name] = [lower, upper]
+    return out
+
+
+def _units(d: Mapping[str, Any]) -> tuple[float, float, float, float]:
+    """The factors to SI of the file's mass, length, inertia and angle units."""
+    units = _mapping("units", d["units"], "a mapping with mass, length and inertia")
+    for key in ("mass", "length", "inertia"):
+        if key not in units:
+            raise _bad("units", f"missing required field 'units.{key}'")
+    _known("units", units, {"mass", "length", "inertia", "angle"})
+    return (_unit("units.mass", MASS_UNITS, units["mass"]),
+            _unit("units.length", LENGTH_UNITS, units["length"]),
+            _unit("units.inertia", INERTIA_UNITS, units["inertia"], _INERTIA_ALIASES),
+            _unit("units.angle", ANGLE_UNITS, units.get("angle", "rad")))
+
+
+_JOINT_KEYS = ("joint_on_parent", "joint_on_self", "axis", "coordinate")
+
+
+def _segment(k: int, s: Any, segs: Any, names: list[str], coords: Sequence[str], fm: float, fl: float,
+             fi: float) -> dict[str, Any]:
+    """Segment k normalised to SI (``names``: those listed before it)."""
+    where = f"segments[{k}]"
+    _mapping(where, s, "a mapping")
+    _required(where, s, ("name",))
+    name = _name(f"{where}.name", s["name"])
+    where = f"segments[{k}] ({name!r})"
+    if name in names:
+        raise _bad(f"{where}.name", "duplicate segment name")
+    _known(where, s, _SEGMENT_KEYS)
+    _required(where, s, ("mass", "inertia"))
+    mass = _number(f"{where}.mass", s["mass"]) * fm
+    if not mass > 0:
+        raise _bad(f"{where}.mass", f"must be positive, got {s['mass']!r}")
+    inertia = _inertia(f"{where}.inertia", s["inertia"]) * fi
+    seg: dict[str, Any] = {"name": name, "mass": mass, "inertia": inertia.tolist()}
+    parent = s.get("parent")
+    if k == 0:
+        if parent is not None:
+            raise _bad(f"{where}.parent", f"segment 0 is the trunk and has no parent, got {parent!r}")
+        for key in _JOINT_KEYS + ("direction",):
+            if key in s:
+                raise _bad(f"{where}.{key}", "segment 0 has no joint")
+        return {**seg, "parent": None, "joint_on_parent": [0.0] * 3, "joint_on_self": [0.0] * 3,
+                "axis": [1.0, 0.0, 0.0], "direction": 1, "coordinate": None}
+    _required(where, s, ("parent",), " (only segment 0 has none)")
+    if not isinstance(parent, str):
+        raise _bad(f"{where}.parent", f"must be a segment name, got {parent!r}")
+    if parent not in names:
+        if any(isinstance(t, Mapping) and t.get("name") == parent for t in segs):
+            raise _bad(f"{where}.parent", f"{parent!r} must be listed before {name!r}")
+        raise _bad(f"{where}.parent", f"unknown segment {parent!r}; known: {names}")
+    _required(where, s, _JOINT_KEYS)
+    axis = _vec3(f"{where}.axis", s["axis"])
+    if not np.linalg.norm(axis) > 0:
+        raise _bad(f"{where}.axis", "must be non-zero")
+    direction = s.get("direction", 1)
+    if isinstance(direction, bool) or direction not in (1, -1):
+        raise _bad(f"{where}.direction", f"must be 1 or -1, got {direction!r}")
+    coord = s["coordinate"]
+    if coord not in coords:
+        raise _bad(f"{where}.coordinate", f"unknown coordinate {coord!r}; known: {list(coords)}")
+    return {**seg, "parent": parent,
+            "joint_on_parent": (_vec3(f"{where}.joint_on_parent", s["joint_on_parent"]) * fl).tolist(),
+            "joint_on_self": (_vec3(f"{where}.joint_on_self", s["joint_on_self"]) * fl).tolist(),
+            "axis": axis.tolist(), "direction": int(direction), "coordinate": coord}
 
 
 def validate_body_dict(d: Any) -> dict[str, Any]:
@@ -195,110 +291,28 @@ def validate_body_dict(d: Any) -> dict[str, Any]:
 
     Units: mass kg or g, length m, cm or mm, inertia kg m^2, kg cm^2, g cm^2, kg mm^2, g mm^2
     are converted to SI; any other unit is rejected."""
-    if not isinstance(d, Mapping):
-        raise ValueError(f"body: must be a mapping (JSON object), got {type(d).__name__}")
-    for key in ("units", "segments", "coordinates"):
-        if key not in d:
-            raise ValueError(f"body: missing required field {key!r}")
-    extra = set(d) - _TOP_KEYS
-    if extra:
-        raise ValueError(f"body: unknown field(s) {sorted(extra)}; allowed: {sorted(_TOP_KEYS)}")
+    _mapping("body", d, "a mapping (JSON object)")
+    _required("body", d, ("units", "segments", "coordinates"))
+    _known("body", d, _TOP_KEYS)
     if "format" in d and d["format"] != BODY_FORMAT:
-        raise ValueError(f"format: must be {BODY_FORMAT!r}, got {d['format']!r}")
+        raise _bad("format", f"must be {BODY_FORMAT!r}, got {d['format']!r}")
     if "version" in d and d["version"] != BODY_FORMAT_VERSION:
-        raise ValueError(f"version: only version {BODY_FORMAT_VERSION} is supported, got {d['version']!r}")
-    units = d["units"]
-    if not isinstance(units, Mapping):
-        raise ValueError("units: must be a mapping with mass, length and inertia")
-    for key in ("mass", "length", "inertia"):
-        if key not in units:
-            raise ValueError(f"units: missing required field 'units.{key}'")
-    extra = set(units) - {"mass", "length", "inertia", "angle"}
-    if extra:
-        raise ValueError(f"units: unknown field(s) {sorted(extra)}")
-    fa = _unit("units.angle", ANGLE_UNITS, units.get("angle", "rad"))
-    fm = _unit("units.mass", MASS_UNITS, units["mass"])
-    fl = _unit("units.length", LENGTH_UNITS, units["length"])
-    fi = _unit("units.inertia", INERTIA_UNITS, units["inertia"], _INERTIA_ALIASES)
-
+        raise _bad("version", f"only version {BODY_FORMAT_VERSION} is supported, got {d['version']!r}")
+    fm, fl, fi, fa = _units(d)
     coords = d["coordinates"]
     if not isinstance(coords, (list, tuple)) or not all(isinstance(c, str) and c for c in coords):
-        raise ValueError(f"coordinates: must be a list of non-empty names, got {coords!r}")
+        raise _bad("coordinates", f"must be a list of non-empty names, got {coords!r}")
     if len(set(coords)) != len(coords):
-        raise ValueError(f"coordinates: duplicate names in {list(coords)!r}")
+        raise _bad("coordinates", f"duplicate names in {list(coords)!r}")
     segs = d["segments"]
     if not isinstance(segs, (list, tuple)) or not segs:
-        raise ValueError("segments: must be a non-empty list")
-    names: list[str] = []
-    out_segs = []
-    used: set[str] = set()
+        raise _bad("segments", "must be a non-empty list")
+    out_segs: list[dict[str, Any]] = []
     for k, s in enumerate(segs):
-        where = f"segments[{k}]"
-        if not isinstance(s, Mapping):
-            raise ValueError(f"{where}: must be a mapping")
-        if "name" not in s:
-            raise ValueError(f"{where}: missing required field 'name'")
-        name = s["name"]
-        if not isinstance(name, str) or not name:
-            raise ValueError(f"{where}.name: must be a non-empty string, got {name!r}")
-        where = f"segments[{k}] ({name!r})"
-        if name in names:
-            raise ValueError(f"{where}.name: duplicate segment name")
-        extra = set(s) - _SEGMENT_KEYS
-        if extra:
-            raise ValueError(f"{where}: unknown field(s) {sorted(extra)}; allowed: {sorted(_SEGMENT_KEYS)}")
-        for key in ("mass", "inertia"):
-            if key not in s:
-                raise ValueError(f"{where}: missing required field {key!r}")
-        mass = _number(f"{where}.mass", s["mass"]) * fm
-        if not mass > 0:
-            raise ValueError(f"{where}.mass: must be positive, got {s['mass']!r}")
-        inertia = _inertia(f"{where}.inertia", s["inertia"]) * fi
-        parent = s.get("parent")
-        seg: dict[str, Any] = {"name": name, "mass": mass, "inertia": inertia.tolist()}
-        if k == 0:
-            if parent is not None:
-                raise ValueError(f"{where}.parent: segment 0 is the trunk and has no parent, got {parent!r}")
-            for key in ("joint_on_parent", "joint_on_self", "axis", "direction", "coordinate"):
-                if key in s:
-                    raise ValueError(f"{where}.{key}: segment 0 has no joint")
-            seg.update(parent=None, joint_on_parent=[0.0] * 3, joint_on_self=[0.0] * 3, axis=[1.0, 0.0, 0.0],
-                       direction=1, coordinate=None)
-        else:
-            if parent is None:
-                raise ValueError(f"{where}: missing required field 'parent' (only segment 0 has none)")
-            if not isinstance(parent, str):
-                raise ValueError(f"{where}.parent: must be a segment name, got {parent!r}")
-            if parent not in names:
-                if any(isinstance(t, Mapping) and t.get("name") == parent for t in segs):
-                    raise ValueError(f"{where}.parent: {parent!r} must be listed before {name!r}")
-                raise ValueError(f"{where}.parent: unknown segment {parent!r}; known: {names}")
-            for key in ("joint_on_parent", "joint_on_self", "axis", "coordinate"):
-                if key not in s:
-                    raise ValueError(f"{where}: missing required field {key!r}")
-            axis = _vec3(f"{where}.axis", s["axis"])
-            if not np.linalg.norm(axis) > 0:
-                raise ValueError(f"{where}.axis: must be non-zero")
-            direction = s.get("direction", 1)
-            if isinstance(direction, bool) or direction not in (1, -1):
-                raise ValueError(f"{where}.direction: must be 1 or -1, got {direction!r}")
-            coord = s["coordinate"]
-            if coord not in coords:
-                raise ValueError(f"{where}.coordinate: unknown coordinate {coord!r}; known: {list(coords)}")
-            used.add(coord)
-            seg.update(
-                parent=parent,
-                joint_on_parent=(_vec3(f"{where}.joint_on_parent", s["joint_on_parent"]) * fl).tolist(),
-                joint_on_self=(_vec3(f"{where}.joint_on_self", s["joint_on_self"]) * fl).tolist(),
-                axis=axis.tolist(),
-                direction=int(direction),
-                coordinate=coord,
-            )
-        names.append(name)
-        out_segs.append(seg)
-    unused = [c for c in coords if c not in used]
+        out_segs.append(_segment(k, s, segs, [t["name"] for t in out_segs], coords, fm, fl, fi))
+    unused = [c for c in coords if c not in {s["coordinate"] for s in out_segs}]
     if unused:
-        raise ValueError(f"coordinates: {unused} drive(s) no joint")
+        raise _bad("coordinates", f"{unused} drive(s) no joint")
     out = {"format": BODY_FORMAT, "version": BODY_FORMAT_VERSION,
            "units": {"mass": "kg", "length": "m", "inertia": "kg m^2"},
            "coordinates": list(coords), "segments": out_segs}
@@ -307,7 +321,7 @@ def validate_body_dict(d: Any) -> dict[str, Any]:
     for key in ("name", "description"):
         if key in d:
             if not isinstance(d[key], str):
-                raise ValueError(f"{key}: must be a string")
+                raise _bad(key, "must be a string")
             out[key] = d[key]
     return out
 
@@ -355,8 +369,7 @@ def body_from_dict(d: Mapping[str, Any]) -> Body:
 def body_to_dict(body: Body, *, name: str | None = None) -> dict[str, Any]:
     """The body-file dict of a Body (SI units; diagonal inertias written as 3 moments, others as
     3x3). Floats are kept exactly: JSON round trips are bit-exact."""
-    if not isinstance(body, Body):
-        raise TypeError(f"body must be a divecore.Body, got {type(body).__name__}")
+    _checks.instance("body", body, Body, "a divecore.Body")
     if name is not None:
         _checks.text("name", name)
     segs = body.segments
@@ -389,7 +402,7 @@ def body_to_dict(body: Body, *, name: str | None = None) -> dict[str, Any]:
 
 def save_body(body: Body, path: str | os.PathLike, *, name: str | None = None) -> None:
     """Write a body file (JSON only; TOML is read-only here)."""
-    p = os.fspath(path)
+    p = _checks.path("path", path)
     if not p.lower().endswith(".json"):
         raise ValueError(f"path: body files are written as .json (TOML is read-only), got {p!r}")
     data = body_to_dict(body, name=name)  # checked before the file is touched
@@ -401,7 +414,7 @@ def save_body(body: Body, path: str | os.PathLike, *, name: str | None = None) -
 def load_body(path: str | os.PathLike) -> Body:
     """Read a body file: .json, or .toml when ``tomllib`` is available (Python >= 3.11). In TOML the
     trunk's ``parent`` is omitted (TOML has no null) and segments are ``[[segments]]`` tables."""
-    p = os.fspath(path)
+    p = _checks.path("path", path)
     low = p.lower()
     if low.endswith(".json"):
         with open(p, encoding="utf-8") as f:

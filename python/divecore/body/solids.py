@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import abc
 import math
-import numbers
 from typing import Any, Iterable, Sequence, Union
 
 import numpy as np
@@ -46,27 +45,14 @@ __all__ = [
     "segment_from_parts",
 ]
 
-_AXES = {"x": 0, "y": 1, "z": 2}
+ArrayLike = Union[Sequence[float], np.ndarray]
 
-
-def _axis_rotation(axis: str) -> np.ndarray:
-    """Rotation taking the solid's own z axis onto the segment axis ``axis`` (right-handed)."""
-    if axis == "z":
-        return np.eye(3)
-    if axis == "x":  # solid z -> segment x, solid x -> segment y, solid y -> segment z
-        return np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
-    if axis == "y":  # solid z -> segment y, solid x -> segment z, solid y -> segment x
-        return np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
-    raise ValueError(f"axis: must be 'x', 'y' or 'z', got {axis!r}")
-
-
-def _positive(name: str, value: float, allow_zero: bool = False) -> float:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name}: must be a real number, got {type(value).__name__}")
-    v = float(value)
-    if not math.isfinite(v) or v < 0 or (v == 0 and not allow_zero):
-        raise ValueError(f"{name}: must be a finite {'non-negative' if allow_zero else 'positive'} number, got {value!r}")
-    return v
+#: the axis names of ``axis=`` and the rotation taking the solid's own z axis onto each (right-handed)
+AXIS_ROTATIONS = {
+    "x": np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),  # solid z -> x, x -> y, y -> z
+    "y": np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]),  # solid z -> y, x -> z, y -> x
+    "z": np.eye(3),
+}
 
 
 class Solid(abc.ABC):
@@ -76,17 +62,14 @@ class Solid(abc.ABC):
     def __init__(self, *, mass=None, density=None, position=(0.0, 0.0, 0.0), rotation=None, axis="z"):
         if (mass is None) == (density is None):
             raise ValueError(f"{type(self).__name__}: give exactly one of mass= or density=")
-        self._R0 = _axis_rotation(axis) if self._has_axis else np.eye(3)
         if not self._has_axis and axis != "z":
             raise ValueError(f"{type(self).__name__}: axis= applies only to solids with an axis")
-        R = np.eye(3) if rotation is None else np.asarray(rotation, dtype=float)
-        if R.shape != (3, 3) or not np.allclose(R @ R.T, np.eye(3), atol=1e-12) or np.linalg.det(R) < 0:
-            raise ValueError("rotation: must be a proper 3x3 rotation matrix")
+        self._R0 = AXIS_ROTATIONS[_checks.choice("axis", axis, tuple(AXIS_ROTATIONS))]
+        R = np.eye(3) if rotation is None else _checks.finite_array("rotation", rotation, (3, 3))
+        if not np.allclose(R @ R.T, np.eye(3), atol=1e-12) or np.linalg.det(R) < 0:
+            raise ValueError(f"rotation = {R.tolist()} is not a proper rotation (R R^T = 1, det R = +1)")
         self.rotation = R @ self._R0  # solid frame -> segment frame
-        p = np.asarray(position, dtype=float)
-        if p.shape != (3,) or not np.all(np.isfinite(p)):
-            raise ValueError(f"position: must be 3 finite numbers, got {position!r}")
-        self.position = p
+        self.position = _checks.finite_array("position", position, (3,))
         try:
             vol = self.volume
             inertia = self._local_inertia_unit()
@@ -96,10 +79,10 @@ class Solid(abc.ABC):
             raise ValueError(f"{type(self).__name__}: the volume {vol!r} (m^3) and its inertia must be finite and "
                              "positive (dimensions in metres)")
         if mass is not None:
-            self.mass = _positive("mass", mass)
+            self.mass = _checks.positive("mass", mass)
             self.density = self.mass / vol
         else:
-            self.density = _positive("density", density)
+            self.density = _checks.positive("density", density)
             self.mass = self.density * vol
         if not (math.isfinite(self.mass) and math.isfinite(self.density) and self.mass > 0 and self.density > 0):
             raise ValueError(f"{type(self).__name__}: mass {self.mass!r} kg and density {self.density!r} kg/m^3 "
@@ -141,7 +124,7 @@ class Solid(abc.ABC):
 
     def contains(self, points: ArrayLike) -> np.ndarray:
         """Whether each point (segment frame, (..., 3)) lies in the solid."""
-        q = (np.asarray(points, dtype=float) - self.position) @ self.rotation  # R^T (p - c)
+        q = (_checks.array("points", points) - self.position) @ self.rotation  # R^T (p - c)
         return self._local_contains(q)
 
     def bounding_box(self) -> tuple[np.ndarray, np.ndarray]:
@@ -155,14 +138,11 @@ class Solid(abc.ABC):
         return f"{type(self).__name__}(mass={self.mass:.6g}, centre_of_mass={self.centre_of_mass.tolist()})"
 
 
-ArrayLike = Union[Sequence[float], np.ndarray]
-
-
 class Sphere(Solid):
     """Uniform ball: I = 2/5 m r^2."""
 
     def __init__(self, radius, **kw):
-        self.radius = _positive("radius", radius)
+        self.radius = _checks.positive("radius", radius)
         super().__init__(**kw)
 
     @property
@@ -184,7 +164,7 @@ class Cuboid(Solid):
     I = m/12 diag(y^2 + z^2, x^2 + z^2, x^2 + y^2)."""
 
     def __init__(self, x, y, z, **kw):
-        self.sides = np.array([_positive("x", x), _positive("y", y), _positive("z", z)])
+        self.sides = np.array([_checks.positive("x", x), _checks.positive("y", y), _checks.positive("z", z)])
         super().__init__(**kw)
 
     @property
@@ -213,13 +193,13 @@ class TruncatedCone(Solid):
     _has_axis = True
 
     def __init__(self, r0, r1, length, **kw):
-        self.r0 = _positive("r0", r0, allow_zero=True)
-        self.r1 = _positive("r1", r1, allow_zero=True)
+        self.r0 = _checks.nonnegative("r0", r0)
+        self.r1 = _checks.nonnegative("r1", r1)
         if self.r0 == 0 and self.r1 == 0:
-            raise ValueError("r0, r1: at least one radius must be positive")
+            raise ValueError("r0 = 0 and r1 = 0: at least one radius must be positive")
         if not 0 < self._s < math.inf:
             raise ValueError(f"r0, r1 = {self.r0:g}, {self.r1:g}: r0^2 + r0 r1 + r1^2 underflows or overflows")
-        self.length = _positive("length", length)
+        self.length = _checks.positive("length", length)
         super().__init__(**kw)
 
     @property
@@ -260,7 +240,7 @@ class Cylinder(TruncatedCone):
     """Uniform circular cylinder: I_axis = m r^2 / 2, I_transverse = m (3 r^2 + h^2) / 12."""
 
     def __init__(self, radius, length, axis="z", **kw):
-        self.radius = _positive("radius", radius)
+        self.radius = _checks.positive("radius", radius)
         super().__init__(radius, radius, length, axis=axis, **kw)
 
     def _local_centre(self):
@@ -283,13 +263,13 @@ class StadiumSolid(Solid):
     _has_axis = True
 
     def __init__(self, r0, t0, r1, t1, length, **kw):
-        self.r0 = _positive("r0", r0, allow_zero=True)
-        self.t0 = _positive("t0", t0, allow_zero=True)
-        self.r1 = _positive("r1", r1, allow_zero=True)
-        self.t1 = _positive("t1", t1, allow_zero=True)
-        self.length = _positive("length", length)
+        self.r0 = _checks.nonnegative("r0", r0)
+        self.t0 = _checks.nonnegative("t0", t0)
+        self.r1 = _checks.nonnegative("r1", r1)
+        self.t1 = _checks.nonnegative("t1", t1)
+        self.length = _checks.positive("length", length)
         if self.r0 == 0 and self.r1 == 0:
-            raise ValueError("r0, r1: at least one radius must be positive")
+            raise ValueError("r0 = 0 and r1 = 0: at least one radius must be positive")
         super().__init__(**kw)
 
     def _moments(self):
@@ -360,17 +340,10 @@ def _part_data(p, k: int = 0) -> tuple[float, np.ndarray, np.ndarray]:
         m, c, I = p.mass, p.centre_of_mass, p.inertia
     else:
         raise TypeError(f"combine: a part must be a Solid or a (mass, centre, inertia) tuple, got {p!r}")
-    where = f"combine: part {k}"
-    m = _positive(f"{where} mass", m)
-    try:
-        c = np.asarray(c, dtype=float)
-        I = np.asarray(I, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{where}: the centre and the inertia must be arrays of numbers") from None
-    if c.shape != (3,) or not np.all(np.isfinite(c)):
-        raise ValueError(f"{where}: the centre must be 3 finite numbers, got {c.tolist()!r}")
-    if I.shape != (3, 3) or not np.all(np.isfinite(I)):
-        raise ValueError(f"{where}: the inertia must be a finite 3x3 matrix, got shape {I.shape}")
+    where = f"combine: parts[{k}]"
+    m = _checks.positive(f"{where}.mass", m)
+    c = _checks.finite_array(f"{where}.centre", c, (3,))
+    I = _checks.finite_array(f"{where}.inertia", I, (3, 3))
     return m, c, I
 
 
@@ -418,21 +391,26 @@ def segment_from_parts(
     principal axes (off-diagonals below 1e-12 of the trace, else ValueError) and the diagonal is
     kept: the core has no fixed rotation between a segment frame and its joint, so rotating to
     principal axes is left to the caller's construction frame."""
+    _checks.text("name", name)
+    principal = _checks.flag("principal", principal)
+    joint = None if joint is None else _checks.finite_array("joint", joint, (3,))
+    joint_on_parent = _checks.array("joint_on_parent", joint_on_parent, (3,))
+    axis = _checks.array("axis", axis, (3,))
+    direction = _checks.real("direction", direction)
     M, C, I = combine(parts)
     if principal:
         off = I - np.diag(np.diag(I))
         if np.max(np.abs(off)) > 1e-12 * np.trace(I):
             raise ValueError(f"segment_from_parts: segment {name!r}: the construction axes are not principal axes")
         I = np.diag(np.diag(I))
-    j = np.zeros(3) if joint is None else np.asarray(joint, dtype=float) - C
     return Segment(
         name,
         M,
         I,
         parent=parent,
-        joint_on_parent=np.asarray(joint_on_parent, dtype=float),
-        joint_on_self=j,
-        axis=np.asarray(axis, dtype=float),
-        direction=float(direction),
+        joint_on_parent=joint_on_parent,
+        joint_on_self=np.zeros(3) if joint is None else joint - C,
+        axis=axis,
+        direction=direction,
         coordinate=coordinate,
     )

@@ -48,6 +48,7 @@ from typing import Any
 
 import numpy as np
 
+from .. import _checks
 from .._core import Body
 from .files import body_from_dict
 from .solids import combine
@@ -89,8 +90,10 @@ def _import_yeadon():
 def load_yeadon_human(path: str | os.PathLike, *, symmetric: bool = True, density_set: str = "Dempster"):
     """A ``yeadon.Human`` (default pose) from a measurement file; ``symmetric`` and
     ``density_set`` are yeadon's own options (its defaults)."""
+    p = _checks.path("path", path)
+    symmetric = _checks.flag("symmetric", symmetric)
+    _checks.text("density_set", density_set)
     yeadon = _import_yeadon()
-    p = os.fspath(path)
     if not os.path.isfile(p):
         raise ValueError(f"yeadon measurement file {p!r} does not exist")
     with warnings.catch_warnings():
@@ -173,6 +176,8 @@ def body_dict_from_yeadon(
     """The body-file dict (``divecore.body.BODY_SCHEMA``, SI units) of ``body_from_yeadon(source)``, with
     ``name`` (default: the file's stem, or "yeadon") and a description; ``save_body``-compatible
     via ``body_from_dict``."""
+    if name is not None:
+        _checks.text("name", name)
     h = _human(source, symmetric, density_set)
     data = yeadon_segment_data(h)
     missing = [k for k in TRUNK_SEGMENTS + sum(ARM_SEGMENTS.values(), ()) if k not in data]
