@@ -3,8 +3,9 @@
 The README's "Conventions and errata": the paper computed with unrounded segment data, which is
 why Appendix A's rounded values give results ~0.1 % off. divecore.frohlich_from_parts() rebuilds the
 three segments from the twelve parts of tab:dimensions (divecore/body/frohlich.py states its
-placement assumptions); with it the printed values are reproduced to half a unit of their last printed digit (a few to one unit where
-the paper's own rounding of an intermediate shows, said at each).
+placement assumptions); with it the printed values are reproduced to half a unit of their last
+printed digit (a few to one unit where the paper's own rounding of an intermediate shows, said at
+each).
 """
 
 import pytest
