@@ -136,7 +136,7 @@ CASES = [
     ("scan", lambda: divecore.scan([DU, Stage.kick("HL")], ("duration", 1, [0.1])), ValueError,
      ["a kick has no duration to scan"]),
     ("scan", lambda: divecore.scan([DU, HL], ("speed", [0.1])), ValueError, ["'speed'", "duration, l, shape_time"]),
-    ("scan", lambda: divecore.trajectory([DU], samples=1), ValueError, ["samples = 1", "[2, inf)"]),
+    ("scan", lambda: divecore.trajectory([DU], samples=1), ValueError, ["samples = 1", "[2, 10000000]"]),
     # whole numbers
     ("whole", lambda: divecore.build_dive(twists=0), ValueError, ["twists = 0", "[1, inf)"]),
     ("whole", lambda: divecore.build_dive(twists=2.5), ValueError, ["twists = 2.5", "whole number"]),

@@ -20,8 +20,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import _checks, _core
-from .._core import Body
+from .._checks import array, text
+from .._core import Body, arm_path
 
 __all__ = ["move_shapes", "pose", "rest_shape", "semi_axes", "shape_code"]
 
@@ -41,8 +41,8 @@ def shape_code(angles) -> str:
 
 def rest_shape(code: str) -> np.ndarray:
     """(alpha_l, alpha_r) of a rest code such as "DU" (left down, right up), from the core's `arm_path`."""
-    code = _checks.text("shape", code)
-    start, end = _core.arm_path(code)
+    code = text("shape", code)
+    start, end = arm_path(code)
     if not np.array_equal(start, end):
         raise ValueError(f"shape = {code!r} is a move (H or L), not a rest shape: use two letters of U, D")
     return np.asarray(start, dtype=float)
@@ -51,7 +51,7 @@ def rest_shape(code: str) -> np.ndarray:
 def move_shapes(code: str) -> tuple[str, str]:
     """Start and end rest codes of the arm code `code` (left letter first), from the core's `arm_path`:
     U stays up, D stays down, H is raised (D -> U), L is lowered (U -> D). E.g. "LU" -> ("UU", "DU")."""
-    start, end = _core.arm_path(_checks.text("code", code))
+    start, end = arm_path(text("code", code))
     return shape_code(start), shape_code(end)
 
 
@@ -68,7 +68,7 @@ def semi_axes(segment) -> np.ndarray:
 def _angles(body: Body, shape) -> tuple[str, np.ndarray]:
     if isinstance(shape, str):
         return shape, rest_shape(shape)
-    angles = _checks.array("shape", shape, (body.shape_dimension,))
+    angles = array("shape", shape, (body.shape_dimension,))
     return "(" + ", ".join(f"{a:.3g}" for a in angles) + ")", angles
 
 

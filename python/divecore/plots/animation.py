@@ -11,8 +11,8 @@ counts.
 
 What is drawn
 -------------
-Each segment is its *equivalent uniform ellipsoid* (`body_figures.semi_axes`), centred at C_i with
-axes R_i e_k in the body frame F_C (`body_figures.pose`), and placed in space by the integrated
+Each segment is its *equivalent uniform ellipsoid* (`divecore.body.geometry.semi_axes`), centred at C_i with
+axes R_i e_k in the body frame F_C (`divecore.body.geometry.pose`), and placed in space by the integrated
 orientation: a point x of segment i is at R(q(t)) (C_i + R_i x). The centre of mass stays at the
 centre of the picture (the model has no translation). The ellipsoids are meshed, projected
 orthographically onto a fixed viewing plane (seen from the athlete's left at take-off, slightly from
@@ -43,7 +43,7 @@ import numpy as np
 
 from .. import _checks, _core
 from .._core import Body
-from ..bodies import resolve_body
+from ..body import resolve_body
 from ..body.geometry import pose
 
 __all__ = ["FORMATS", "Frame", "animate", "frame_times", "frames"]

@@ -29,7 +29,7 @@ import numpy as np
 from .. import _core
 from .._core import Body
 from ..body.geometry import move_shapes, pose
-from ..bodies import resolve_body
+from ..body import resolve_body
 from ._common import add_3d, figure
 
 __all__ = ["KICKS", "equilibria", "fastkicks", "five_stage", "model", "nine_stage", "strip"]

@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from ..bodies import resolve_body
+from ..body import resolve_body
 from ..dives import build_dive, kick_timing_energies
 from ..dynamics import trajectory
 from ._common import COLORS, MOMENTUM, add_3d, check_samples, figure

@@ -10,7 +10,7 @@ import numpy as np
 from .. import _core, kick_model
 from .._core import Body, RigidOrbit
 from ..body.geometry import rest_shape
-from ..bodies import resolve_body
+from ..body import resolve_body
 from ..dynamics import run, trajectory
 from ._common import COLORS, MOMENTUM, add_3d, check_samples, figure
 from .sphere import mercator, mercator_axes, orbit_points, sphere

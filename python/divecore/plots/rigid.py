@@ -10,7 +10,7 @@ import numpy as np
 from .. import _core
 from .._core import Body
 from ..body.geometry import rest_shape
-from ..bodies import resolve_body
+from ..body import resolve_body
 from ._common import MOMENTUM, add_3d, check_samples, figure
 from .sphere import orbit_points, principal_separatrices, sphere
 
