@@ -212,8 +212,7 @@ class Construction {
     }
     const int j = first + request.twists - fewest;
     // Each further j adds one period of the middle orbit: eq:mont's 2 E T / l - S per period.
-    const double per_period = (2 * middle_orbit.energy() * middle_orbit.period() / middle_orbit.momentum() -
-                               middle_orbit.solid_angle()) / two_pi;
+    const double per_period = somersault_per_period(middle_orbit) / two_pi;
     dive_.tau1 = pure_somersault_time(body_, request, shortest.somersaults + (j - first) * per_period);
     dive_.stages = build(j, dive_.tau1);
     const double middle = dive_.stages[dive_.stages.size() / 2].duration();

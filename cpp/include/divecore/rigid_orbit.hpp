@@ -247,6 +247,13 @@ class RigidOrbit {
   bool resting_ = false;
 };
 
+/// Montgomery's somersault per period of a rigid twisting orbit, 2 E T / l - S (eq:mont without
+/// the mod 2 pi), in radians: what each whole period adds to the somersault (eq:slowkickphi and the
+/// kick model's timing formulas of tab:5stage and tab:9stage). Precondition: not on the separatrix.
+inline double somersault_per_period(const RigidOrbit& orbit) {
+  return 2 * orbit.energy() * orbit.period() / orbit.momentum() - orbit.solid_angle();
+}
+
 /// T(E, I) of eq:T for momentum l (the orbit's period; see RigidOrbit::period).
 inline double period(const Eigen::Matrix3d& inertia, double energy, double momentum) {
   return RigidOrbit::from_energy(inertia, energy, momentum).period();
