@@ -9,6 +9,7 @@
 #include "elliptic.hpp"
 #include "elliptic_f.hpp"
 #include "kick.hpp"
+#include "kick_dives.hpp"
 #include "ode_control.hpp"
 #include "ode_dense.hpp"
 #include "ode_integrate.hpp"
