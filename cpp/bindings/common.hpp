@@ -151,5 +151,6 @@ inline const char* region_name(divecore::Region r) {
 
 void bind_dynamics(py::module_& m);
 void bind_scan(py::module_& m);
+void bind_kick_dives(py::module_& m);
 
 }  // namespace divecore_bindings

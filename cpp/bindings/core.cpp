@@ -246,4 +246,5 @@ PYBIND11_MODULE(_core, m) {
 
   bind_dynamics(m);
   bind_scan(m);
+  bind_kick_dives(m);
 }

@@ -216,3 +216,66 @@ def _kick_timing_energies(body: Body, L0: ArrayLike, rest: Stage, taus: list[flo
                           atol: float) -> NDArray[np.float64]: ...
 def _scan(body: Body, stages: list[Stage], L0: ArrayLike, axes: list[tuple[str, int, list[float], float]], rtol: float,
           atol: float, threads: int, summaries: bool, integrals: bool) -> _ScanResult: ...
+
+# The kick model (kick_dives.hpp); divecore.kick_model turns these into tables.
+class _KickStage:
+    stage: int
+    shape: str
+    energy: float
+    period: float
+    somersault_rate: float
+    twist_rate: float
+    duration: float
+    somersaults: float
+    twists: float
+    initial: NDArray[np.float64]
+    principal_angle: float
+    phase_shift: float
+
+class _KickCoefficients:
+    tau1_m: float
+    tau1_n: float
+    tau1_0: float
+    total_m: float
+    total_n: float
+    total_0: float
+    period3: float
+    period5: float
+    phase3: float
+    phase5: float
+
+class _KickDive:
+    rows: list[_KickStage]
+    stages: list[Stage]
+    coefficients: _KickCoefficients
+    somersaults: float
+    twists: int
+    l: float
+    total_time: float
+    total_somersaults: float
+    total_twists: float
+    X: float
+    Y: float
+    p: float
+
+class _Som2Twi:
+    rows: list[_KickStage]
+    tau7_roots: list[float]
+    tau9_roots: list[float]
+    L_R: NDArray[np.float64]
+    E_R: float
+    E_t: float
+    T_t: float
+    X: float
+    Y: float
+    p: float
+    l: float
+
+def _kick_coefficients(body: Body, mechanism: str) -> _KickCoefficients: ...
+def _kick_dive(body: Body, mechanism: str, somersaults: float, twists: int, l: float) -> _KickDive: ...
+def _max_twists(body: Body, somersaults: float, mechanism: str, l: float) -> float: ...
+def _kick_timing_curve(body: Body, kick: str, tau3: ArrayLike, l: float) -> NDArray[np.float64]: ...
+def _kick_timing_maximum(body: Body, kick: str, l: float) -> tuple[float, float]: ...
+def _wobbling_threshold(body: Body, kick: str, l: float) -> float: ...
+def _som2twi(body: Body, l: float) -> _Som2Twi: ...
+def _som2twi_sequence(solution: _Som2Twi, root: int, tau1: float, tau11: float) -> list[Stage]: ...
