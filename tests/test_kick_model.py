@@ -304,7 +304,8 @@ def test_som2twi_roots(s2t, body):
 
 
 def test_som2twi_without_scipy(s2t, monkeypatch):
-    # scipy is a test extra: without it the roots come from our own bisection, the same to 1e-12.
+    # scipy is a test extra the kick model does not use: the same roots with scipy.optimize hidden
+    # (test_kick_model_reference.py runs the tables in a process where scipy cannot be imported at all).
     monkeypatch.setitem(sys.modules, "scipy.optimize", None)
     t = km.som2twi(L)
     assert np.allclose(t.meta["tau7_roots"], s2t.meta["tau7_roots"], rtol=1e-12)
@@ -355,12 +356,10 @@ def test_table_exports(nine):
     [
         (lambda: km.five_stage(1.5, 2.5), "twists"),
         (lambda: km.five_stage(1.5, 0), "twists"),
-        (lambda: km.five_stage(1.5, True), "twists"),
         (lambda: km.nine_stage(-1.0, 5), "somersaults"),
         (lambda: km.nine_stage(float("nan"), 5), "somersaults"),
         (lambda: km.five_stage(1.5, 5, l=0.0), "l = "),
         (lambda: km.som2twi(l=float("inf")), "l = "),
-        (lambda: km.som2twi(l="100"), "l = "),
         (lambda: km.five_stage(1.5, 5, body="no-such-body"), "body"),
         (lambda: km.max_twists(1.5, "seven-stage"), "mechanism"),
         (lambda: km.kick_timing_curve(0.1, "LU"), "kick"),
@@ -375,3 +374,33 @@ def test_table_exports(nine):
 def test_bad_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: km.five_stage("1.5"), "somersaults"),
+        (lambda: km.five_stage(1.5, True), "twists"),
+        (lambda: km.nine_stage(1.5, "5"), "twists"),
+        (lambda: km.som2twi(l="100"), "l must be"),
+        (lambda: km.max_twists(1.5, None), "mechanism"),
+        (lambda: km.kick_timing_curve(None), "tau3"),
+        (lambda: km.kick_timing_maximum(3), "kick"),
+        (lambda: km.som2twi_sequence(tau11="0"), "tau11"),
+    ],
+)
+def test_wrong_types(call, match):
+    # The README's Errors: a wrong type is a TypeError naming the argument (divecore._checks).
+    with pytest.raises(TypeError, match=match):
+        call()
+
+
+def test_impossible_dives_are_dive_impossible():
+    # Like a realistic dive the mechanism cannot give: divecore.DiveImpossible, a ValueError.
+    with pytest.raises(divecore.DiveImpossible, match="too few for any twist in the 5-stage dive"):
+        km.five_stage(0.1, 5)
+    with pytest.raises(divecore.DiveImpossible, match="12 twists is the most this 9-stage dive"):
+        km.nine_stage(1.5, 13)
+    with pytest.raises(divecore.DiveImpossible, match="too few for any twist"):
+        km.max_twists(0.1, "five-stage")
+    assert issubclass(divecore.DiveImpossible, ValueError)

@@ -35,6 +35,22 @@ def bounded(name: str, value: Any, lower: float, upper: float) -> float:
     return value
 
 
+def nonnegative(name: str, value: Any) -> float:
+    """A finite real number >= 0."""
+    value = real(name, value)
+    if not (math.isfinite(value) and value >= 0):
+        raise ValueError(f"{name} = {value} is outside [0, inf)")
+    return value
+
+
+def choice(name: str, value: Any, options: Any) -> str:
+    """One of the strings `options` (a wrong type is a TypeError, another string a ValueError)."""
+    value = text(name, value)
+    if value not in options:
+        raise ValueError(f"{name} = {value!r} is not one of {', '.join(options)}")
+    return value
+
+
 def whole(name: str, value: Any, lower: int, upper: int = INT_MAX) -> int:
     """An integer in [lower, upper]; a float is accepted when it is a whole number."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
