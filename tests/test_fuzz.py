@@ -25,7 +25,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 import divecore
-from divecore import Body, RigidOrbit, Stage, animation
+from divecore import Body, RigidOrbit, Stage, animation, kick_model
 from divecore.__main__ import main as cli
 
 pytestmark = pytest.mark.fuzz
@@ -230,6 +230,17 @@ TARGETS = [
     ("scan_e5", divecore.scan_e5, [arg(st.lists(small, max_size=4))],
      {"realistic": arg(st.booleans()), "kick": arg(words), "l": arg(st.floats(-1, 200)),
       "shape_time": arg(st.floats(-0.1, 0.6)), "threads": arg(st.integers(-1, 4))}),
+    ("kick_model.five_stage", kick_model.five_stage, [arg(floats), arg(ints), arg(floats)], {}),
+    ("kick_model.nine_stage", kick_model.nine_stage, [arg(floats), arg(ints), arg(floats)], {}),
+    ("kick_model.nine_stage_sequence", kick_model.nine_stage_sequence, [arg(st.floats(0, 5)), arg(ints)], {}),
+    ("kick_model.max_twists", kick_model.max_twists, [arg(floats), arg(words), arg(floats)], {}),
+    ("kick_model.kick_timing_curve", kick_model.kick_timing_curve, [arg(st.lists(floats, max_size=4)), arg(words)],
+     {"l": arg(floats)}),
+    ("kick_model.kick_timing_maximum", kick_model.kick_timing_maximum, [arg(words), arg(floats)], {}),
+    ("kick_model.wobbling_threshold", kick_model.wobbling_threshold, [arg(words), arg(floats)], {}),
+    ("kick_model.som2twi", kick_model.som2twi, [arg(floats)], {}),
+    ("kick_model.som2twi_sequence", kick_model.som2twi_sequence, [arg(floats)],
+     {"root": arg(ints), "tau1": arg(floats), "tau11": arg(floats)}),
     ("model_summary", divecore.model_summary, [arg(words)], {}),
     ("DiveResult.format", DIVE.format, [arg(words)], {}),
     ("DiveResult.to_json", DIVE.to_json, [arg(st.integers(-2, 4))], {}),
