@@ -109,8 +109,8 @@ def path(name: str, value: Any) -> str:
     return p
 
 
-def choice(name: str, value: Any, options: tuple[str, ...]) -> str:
-    """One of the strings `options`."""
+def choice(name: str, value: Any, options: Any) -> str:
+    """One of the strings `options` (a wrong type is a TypeError, another string a ValueError)."""
     if text(name, value) not in options:
         raise ValueError(f"{name} = {value!r} is not one of {', '.join(map(repr, options))}")
     return value
