@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from . import _checks
 from ._core import Body, DiveImpossible
 
 __all__ = ["FinaCode", "dive_from_code", "parse_code"]
@@ -45,9 +46,7 @@ _CODE = re.compile(r"^5([1-4])([1-9])([0-9X])([A-D])$")
 
 def parse_code(code: str) -> FinaCode:
     """Parse a twisting dive code (group 5: 5 + direction + half somersaults + half twists + position)."""
-    if not isinstance(code, str):
-        raise TypeError(f"code must be a string such as '513XD', got {type(code).__name__}")
-    text = code.strip().upper()
+    text = _checks.text("code", code).strip().upper()
     match = _CODE.match(text)
     if match is None:
         if text[:1] in GROUPS and text[:1] != "5":

@@ -23,6 +23,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from .. import _checks
 from . import animation, body, dive, kicks, rigid
 from ._common import FORMATS
 
@@ -61,7 +62,7 @@ FIGURES: dict[str, Figure] = {
 def render(name: str, path: str | os.PathLike[str], *, dpi: float = 150, **options: Any) -> Any:
     """Draw figure `name` (a key of FIGURES) with `options` and save it to `path`; the format is the
     suffix: .png, .pdf or .svg. Returns the matplotlib Figure."""
-    if not isinstance(name, str) or name not in FIGURES:
+    if _checks.text("name", name) not in FIGURES:
         raise ValueError(f"figure {name!r} is not one of {', '.join(FIGURES)}")
     suffix = os.path.splitext(os.fspath(path))[1].lower().lstrip(".")
     if suffix not in FORMATS:

@@ -83,14 +83,11 @@ MAX_FRAMES = 100_000
 
 
 def _size(size) -> tuple[int, int]:
-    try:
-        w, h = size
-        w_, h_ = int(w), int(h)
-    except (TypeError, ValueError):
-        raise ValueError(f"size = {size!r} must be (width, height) in pixels") from None
-    if w_ != w or h_ != h or not (32 <= w_ <= MAX_SIZE and 32 <= h_ <= MAX_SIZE):
-        raise ValueError(f"size = {size!r} must be two whole numbers of pixels, each in [32, {MAX_SIZE}]")
-    return w_, h_
+    """(width, height): two whole numbers of pixels, each in [32, MAX_SIZE]."""
+    if isinstance(size, (str, bytes)) or not hasattr(size, "__len__") or len(size) != 2:
+        raise TypeError(f"size must be (width, height) in pixels, got {type(size).__name__}")
+    width, height = (_checks.whole(f"size[{k}]", v, 32, MAX_SIZE) for k, v in enumerate(size))
+    return width, height
 
 
 def _suffix(out) -> str:
