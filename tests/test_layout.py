@@ -1,5 +1,7 @@
-"""The layout of divecore.body: each module imports alone, without the optional packages, and the
-modules import each other in one order only (solids <- frohlich, files <- yeadon <- registry)."""
+"""The package's layout: every module imports alone in a fresh interpreter without the optional
+packages, no module imports one that imports it back, none is over 500 lines, the sub-packages are
+lazy attributes of divecore; within divecore.body the modules import each other in one order only
+(geometry, solids <- frohlich, files <- yeadon <- registry)."""
 
 from __future__ import annotations
 
@@ -20,6 +22,7 @@ OPTIONAL = ("yeadon", "matplotlib")
 RANK = {"divecore.body.geometry": 0, "divecore.body.solids": 0, "divecore.body.frohlich": 1, "divecore.body.files": 1, "divecore.body.yeadon": 2,
         "divecore.body.registry": 3, "divecore.body": 4}
 MAX_LINES = 500
+COMPILED = "divecore._core"  # the extension module: a submodule without a source file
 
 
 def test_every_module_is_ranked():
@@ -71,7 +74,8 @@ def _module_level_imports(name: str) -> set[str]:
                     target = ".".join(base + ([node.module] if node.module else []))
                 else:
                     target = node.module or ""
-                submodules = {f"{target}.{a.name}" for a in node.names if _module_file(f"{target}.{a.name}")}
+                submodules = {f"{target}.{a.name}" for a in node.names
+                              if _module_file(f"{target}.{a.name}") or f"{target}.{a.name}" == COMPILED}
                 # "from package import submodule" runs the package's __init__ only as every submodule
                 # import does (the package is being imported already): the import is the submodule's
                 found.update(submodules if len(submodules) == len(node.names) else submodules | {target})
@@ -129,3 +133,59 @@ def test_public_names():
         assert hasattr(divecore.body, name), name
     for name in ("load_body", "save_body", "Sphere", "resolve_body", "combine", "frohlich_from_parts"):
         assert getattr(divecore, name) is getattr(divecore.body, name)
+
+
+# --------------------------------------------------------------------------------------------------
+# The whole package
+
+
+def _all_modules() -> list[str]:
+    names = []
+    for root, _, files in os.walk(PACKAGE_DIR):
+        rel = os.path.relpath(root, os.path.dirname(PACKAGE_DIR)).replace(os.sep, ".")
+        for f in sorted(files):
+            if f.endswith(".py") and f != "__main__.py":  # __main__ runs the command line
+                names.append(rel if f == "__init__.py" else f"{rel}.{f[:-3]}")
+    return sorted(names)
+
+
+ALL_MODULES = _all_modules()
+#: what no module may import when it is imported: each is asked for by the feature that needs it
+HEAVY = ("matplotlib", "PIL", "yeadon", "scipy", "imageio_ffmpeg", "dask", "mpmath")
+
+
+def test_the_package_is_seen_whole():
+    for name in ("divecore", "divecore.cli", "divecore.plots", "divecore.plots.animation", "divecore.body.registry",
+                 "divecore.kick_model", "divecore.dives"):
+        assert name in ALL_MODULES
+
+
+def test_every_module_imports_alone_in_a_fresh_interpreter():
+    """Each module imported first in its own interpreter (so no import circle can hide behind an
+    import order), without any optional package."""
+    code = "import sys, importlib; importlib.import_module(sys.argv[1]); print(' '.join(m for m in {!r} if m in sys.modules))"
+    runs = {m: subprocess.Popen([sys.executable, "-c", code.format(HEAVY), m], stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True) for m in ALL_MODULES}
+    for module, run in runs.items():
+        out, err = run.communicate(timeout=120)
+        assert run.returncode == 0, f"{module}: {err}"
+        assert out.split() == [], f"importing {module} imported {out.split()}"
+
+
+def test_no_import_circle_in_the_package():
+    for module in ALL_MODULES:
+        assert module not in _reachable(module), f"{module} imports itself through {sorted(_reachable(module))}"
+
+
+@pytest.mark.parametrize("module", ALL_MODULES)
+def test_every_module_is_small(module):
+    with open(_module_file(module), encoding="utf-8") as f:
+        assert len(f.readlines()) <= MAX_LINES, f"{module} is over {MAX_LINES} lines"
+
+
+def test_submodules_are_attributes_of_divecore():
+    code = ("import sys, divecore; assert 'divecore.plots' not in sys.modules; "
+            "divecore.plots.animation.frame_times; divecore.kick_model.five_stage; divecore.body.load_body; "
+            "divecore.cli.main; print('ok')")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.stdout.strip() == "ok", out.stderr

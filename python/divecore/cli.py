@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import __version__
+from ._core import __version__
 
 FORMATS = ["text", "markdown", "csv", "json"]
 
