@@ -14,7 +14,7 @@
 #include "elliptic.hpp"
 #include "optimize.hpp"
 #include "rigid_orbit.hpp"
-#include "scan.hpp"
+#include "tabulated_move.hpp"
 #include "stage.hpp"
 
 namespace divecore {
@@ -252,7 +252,7 @@ inline Dive build_nine_stage(const Body& body, const DiveRequest& request) {
   const RigidOrbit orbit3 = make.twist_orbit(lu);
 
   // Stage 3's time: the global maximum of E_5(tau_3) over one period (fig:E5slow), with the HL
-  // move tabulated once (scan.hpp) since only its start differs between the timings.
+  // move tabulated once (tabulated_move.hpp) since only its start differs between the timings.
   ScanState calibration = ScanState::Zero();
   calibration.head<3>() = orbit3(0);
   const detail::TabulatedMove table(body, hl, calibration, make.options());

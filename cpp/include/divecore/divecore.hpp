@@ -24,4 +24,5 @@
 #include "schedule.hpp"
 #include "segment.hpp"
 #include "stage.hpp"
+#include "tabulated_move.hpp"
 #include "divecore/version.hpp"

@@ -174,13 +174,119 @@ inline bool well_conditioned(const RigidOrbit& orbit) {
   return std::hypot(L0.x(), L0.y()) > 1e-6 * orbit.momentum();
 }
 
+/// A kick (eq:Lkick): L+ = R_x(Theta) L- with Theta of eq:tilt, q+ = q- R_x(-Theta), the kick's
+/// dynamic phase -L_x Theta / l, and the area and winding of the arc L(u) = R_x(u Theta) L-.
+/// Instantaneous: duration 0, energy the energy after it. `s` holds the start (L0, q0).
+inline void run_kick(const Body& body, const Stage& stage, double l, StageSummary& s) {
+  const Eigen::Vector3d L0 = s.start;
+  const double theta = tilt(body, stage.start_shape(), stage.end_shape());
+  s.end = rotation_x(theta) * L0;  // eq:Lkick
+  const Eigen::Vector4d turn(std::cos(-theta / 2), std::sin(-theta / 2), 0, 0);
+  s.end_orientation = quaternion_product(s.start_orientation, turn).normalized();
+  s.dynamic_phase = -L0.x() * theta / l;
+  const auto [area, winding] = area_and_winding(
+      [&](double u) {
+        const Eigen::Vector3d L = rotation_x(u * theta) * L0;
+        return std::make_pair(L, Eigen::Vector3d(theta * Eigen::Vector3d::UnitX().cross(L)));
+      },
+      l, 8);
+  s.area = area;
+  s.twists = winding / two_pi;
+  finish_summary(s, body, stage, l);
+  s.energy = s.end_energy;
+}
+
+/// A rest from the exact solution `orbit` (sec:eqsystem) through s.start: L(tau) and E exactly,
+/// the dynamic phase 2 E tau / l, the area and winding by adaptive quadrature of one period (the
+/// rates are T-periodic, so whole periods count once and the work does not grow with tau) and of
+/// the remainder, and the orientation by reconstruction. Precondition: well_conditioned(orbit).
+inline void run_exact_rest(const Body& body, const Stage& stage, const RigidOrbit& orbit, double l, StageSummary& s) {
+  const Eigen::Vector3d L0 = s.start;
+  const Eigen::Matrix3d inverse = body.inertia(stage.start_shape()).inverse();
+  const double tau = s.duration;
+  s.end = orbit(tau);
+  s.energy = orbit.energy();
+  s.dynamic_phase = 2 * orbit.energy() * tau / l;
+  const double T = orbit.period();
+  const auto over = [&](double span) {  // [0, span], 16 panels per period
+    return area_and_winding(
+        [&](double u) {
+          const Eigen::Vector3d L = orbit(u * span);
+          return std::make_pair(L, Eigen::Vector3d(span * L.cross(inverse * L)));
+        },
+        l, std::max(1, static_cast<int>(std::ceil(std::isfinite(T) ? 16 * span / T : 64.0))));
+  };
+  const double periods = std::isfinite(T) ? std::floor(tau / T) : 0.0;
+  const double remainder = tau - periods * T;
+  double area = 0, winding = 0;
+  if (periods > 0) {
+    const auto [a, w] = over(T);
+    area = periods * a;
+    winding = periods * w;
+  }
+  if (remainder > 0) {
+    const auto [a, w] = over(remainder);
+    area += a;
+    winding += w;
+  }
+  s.area = area;
+  s.twists = winding / two_pi;
+  // Orientation by reconstruction: R(t) = P R_y(phi(t)) G(L(t)), P = R0 G(L0)^t, and
+  // phi = dynamic phase - A / l^2 (Cabrera in the area's gauge, eq:cab; orientation.hpp).
+  const Eigen::Matrix3d P = rotation_of(s.start_orientation) * somersault_gauge(L0).transpose();
+  const double phi = s.dynamic_phase - s.area / (l * l);
+  const Eigen::Matrix3d R = P * Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitY()).toRotationMatrix() * somersault_gauge(s.end);
+  s.end_orientation = quaternion_of(R);
+  if (s.end_orientation.dot(s.start_orientation) < 0) s.end_orientation = -s.end_orientation;
+  s.rhs_calls = 0;
+  finish_summary(s, body, stage, l);
+}
+
+/// A rest or a move integrated with our Dormand-Prince 5(4): eq:eom, the integrals of eq:cab, the
+/// area and winding, and q of eq:eoo (StageDynamics). A rest shorter than 1e-15 s is not
+/// integrated (nothing moves; the integrator cannot step below rounding). `observer` sees every
+/// accepted step's dense output. Throws IntegrationError if the integration fails.
+template <class Observer>
+void run_integrated(const Body& body, const Stage& stage, const RunOptions& options, double l, StageSummary& s,
+                    Observer&& observer) {
+  const Eigen::Vector3d L0 = s.start;
+  if (stage.kind() == StageKind::rest && s.duration < 1e-15) {
+    s.end = L0;
+    s.end_orientation = s.start_orientation;
+    s.energy = energy(body.inertia(stage.start_shape()), L0);
+    s.dynamic_phase = 2 * s.energy * s.duration / l;
+    finish_summary(s, body, stage, l);
+    return;
+  }
+  const StageDynamics rhs(body, stage.schedule(), l);
+  const ode::Options<MotionState> integration = integration_options(options, l);
+  const ode::Result<MotionState> result =
+      ode::integrate(rhs, 0.0, start_state(L0, s.start_orientation), s.duration, integration, observer);
+  if (result.status != ode::Status::success) {
+    throw IntegrationError("run_stage: the integration of stage '" + stage.code() + "' failed (" +
+                           ode::to_string(result.status) + " at t = " + format_value(result.t) + " of " +
+                           format_value(s.duration) + " s; raise max_steps = " + std::to_string(options.max_steps) +
+                           " or loosen rtol = " + format_value(options.rtol) + ")");
+  }
+  const MotionState& y = result.y;
+  s.end = y.segment<3>(motion::L);
+  s.end_orientation = y.segment<4>(motion::q).normalized();
+  s.dynamic_phase = y[motion::phase] / l;
+  s.energy = s.duration > 0 ? y[motion::phase] / (2 * s.duration) : energy(body.inertia(stage.start_shape()), L0);
+  s.area = y[motion::area];
+  s.twists = y[motion::winding] / two_pi;
+  s.rhs_calls = result.rhs_calls;
+  finish_summary(s, body, stage, l);
+}
+
 }  // namespace detail
 
-/// Run one stage from L0 with orientation q0 (R(q0) maps the body frame to space). A rest or a
-/// move is integrated with our Dormand-Prince 5(4) (or, with exact_rigid, a rest is evaluated
-/// from RigidOrbit); a kick applies eq:Lkick, q+ = q- R_x(-Theta), and adds the kick's dynamic
-/// phase -L_x Theta / l and the area of its arc. `observer(segment)` sees every accepted step's
-/// dense output (ode::DenseSegment<MotionState>, times from 0 at the stage's start).
+/// Run one stage from L0 with orientation q0 (R(q0) maps the body frame to space): a kick by
+/// detail::run_kick; a rest, with exact_rigid and where the exact solution is well conditioned, by
+/// detail::run_exact_rest; otherwise integrated (detail::run_integrated). `observer(segment)` sees
+/// every accepted step's dense output (ode::DenseSegment<MotionState>, times from 0 at the stage's
+/// start) of an integrated stage. Preconditions: L0 finite and non-zero, q0 a unit quaternion, the
+/// stage's shapes inside the body's ranges.
 template <class Observer = ode::NoObserver>
 StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector3d& L0, const Eigen::Vector4d& q0,
                        const RunOptions& options = {}, Observer&& observer = {}) {
@@ -200,101 +306,18 @@ StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector
   s.duration = stage.duration();
   s.start = L0;
   s.start_orientation = q0;
-
   if (stage.kind() == StageKind::kick) {
-    const double theta = tilt(body, stage.start_shape(), stage.end_shape());
-    s.end = rotation_x(theta) * L0;  // eq:Lkick
-    const Eigen::Vector4d turn(std::cos(-theta / 2), std::sin(-theta / 2), 0, 0);
-    s.end_orientation = quaternion_product(q0, turn).normalized();
-    s.dynamic_phase = -L0.x() * theta / l;
-    const auto [area, winding] = detail::area_and_winding(
-        [&](double u) {
-          const Eigen::Vector3d L = rotation_x(u * theta) * L0;
-          return std::make_pair(L, Eigen::Vector3d(theta * Eigen::Vector3d::UnitX().cross(L)));
-        },
-        l, 8);
-    s.area = area;
-    s.twists = winding / detail::two_pi;
-    detail::finish_summary(s, body, stage, l);
-    s.energy = s.end_energy;
+    detail::run_kick(body, stage, l, s);
     return s;
   }
-
-  const bool exact = stage.kind() == StageKind::rest && options.exact_rigid &&
-                     detail::well_conditioned(RigidOrbit(body.inertia(stage.start_shape()), L0));
-  if (exact) {
-    const Eigen::Matrix3d inertia = body.inertia(stage.start_shape());
-    const RigidOrbit orbit(inertia, L0);
-    const Eigen::Matrix3d inverse = inertia.inverse();
-    const double tau = s.duration;
-    s.end = orbit(tau);
-    s.energy = orbit.energy();
-    s.dynamic_phase = 2 * orbit.energy() * tau / l;
-    // The rates are T-periodic: whole periods count once, so the work does not grow with tau.
-    const double T = orbit.period();
-    const auto over = [&](double span) {  // [0, span], 16 panels per period
-      return detail::area_and_winding(
-          [&](double u) {
-            const Eigen::Vector3d L = orbit(u * span);
-            return std::make_pair(L, Eigen::Vector3d(span * L.cross(inverse * L)));
-          },
-          l, std::max(1, static_cast<int>(std::ceil(std::isfinite(T) ? 16 * span / T : 64.0))));
-    };
-    const double periods = std::isfinite(T) ? std::floor(tau / T) : 0.0;
-    const double remainder = tau - periods * T;
-    double area = 0, winding = 0;
-    if (periods > 0) {
-      const auto [a, w] = over(T);
-      area = periods * a;
-      winding = periods * w;
+  if (stage.kind() == StageKind::rest && options.exact_rigid) {
+    const RigidOrbit orbit(body.inertia(stage.start_shape()), L0);
+    if (detail::well_conditioned(orbit)) {
+      detail::run_exact_rest(body, stage, orbit, l, s);
+      return s;
     }
-    if (remainder > 0) {
-      const auto [a, w] = over(remainder);
-      area += a;
-      winding += w;
-    }
-    s.area = area;
-    s.twists = winding / detail::two_pi;
-    // Orientation by reconstruction: R(t) = P R_y(phi(t)) G(L(t)), P = R0 G(L0)^t, and
-    // phi = dynamic phase - A / l^2 (Cabrera in the area's gauge; orientation.hpp).
-    const Eigen::Matrix3d P = rotation_of(q0) * somersault_gauge(L0).transpose();
-    const double phi = s.dynamic_phase - s.area / (l * l);
-    const Eigen::Matrix3d R = P * Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitY()).toRotationMatrix() * somersault_gauge(s.end);
-    s.end_orientation = quaternion_of(R);
-    if (s.end_orientation.dot(q0) < 0) s.end_orientation = -s.end_orientation;
-    s.rhs_calls = 0;
-    detail::finish_summary(s, body, stage, l);
-    return s;
   }
-
-  if (stage.kind() == StageKind::rest && s.duration < 1e-15) {
-    // A rest of less than a femtosecond: nothing moves (the integrator cannot step below rounding).
-    s.end = L0;
-    s.end_orientation = q0;
-    s.energy = energy(body.inertia(stage.start_shape()), L0);
-    s.dynamic_phase = 2 * s.energy * s.duration / l;
-    detail::finish_summary(s, body, stage, l);
-    return s;
-  }
-  const StageDynamics rhs(body, stage.schedule(), l);
-  const ode::Options<MotionState> integration = detail::integration_options(options, l);
-  const ode::Result<MotionState> result =
-      ode::integrate(rhs, 0.0, detail::start_state(L0, q0), s.duration, integration, observer);
-  if (result.status != ode::Status::success) {
-    throw IntegrationError(std::string(fn) + ": the integration of stage '" + stage.code() + "' failed (" +
-                           ode::to_string(result.status) + " at t = " + detail::format_value(result.t) + " of " +
-                           detail::format_value(s.duration) + " s; raise max_steps = " + std::to_string(options.max_steps) +
-                           " or loosen rtol = " + detail::format_value(options.rtol) + ")");
-  }
-  const MotionState& y = result.y;
-  s.end = y.segment<3>(motion::L);
-  s.end_orientation = y.segment<4>(motion::q).normalized();
-  s.dynamic_phase = y[motion::phase] / l;
-  s.energy = s.duration > 0 ? y[motion::phase] / (2 * s.duration) : energy(body.inertia(stage.start_shape()), L0);
-  s.area = y[motion::area];
-  s.twists = y[motion::winding] / detail::two_pi;
-  s.rhs_calls = result.rhs_calls;
-  detail::finish_summary(s, body, stage, l);
+  detail::run_integrated(body, stage, options, l, s, observer);
   return s;
 }
 
