@@ -170,7 +170,7 @@ int main() {
   {
     auto segments = body.segments();
     segments[1].mass = -1;
-    CHECK_THROWS(Body(segments, body.coordinates()), std::invalid_argument);
+    CHECK_THROWS(Body(segments, body.coordinates()), std::domain_error);
     segments = body.segments();
     segments[0].inertia = Vector3d(1, 1, 3).asDiagonal();  // violates the triangle inequality
     CHECK_THROWS(Body(segments, body.coordinates()), std::domain_error);

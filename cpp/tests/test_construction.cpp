@@ -44,6 +44,6 @@ int main() {
                     "fewer somersaults");
   divecore::DiveRequest bad = request;
   bad.l = -1;
-  CHECK_THROWS(divecore::build_nine_stage(body, bad), std::invalid_argument);
+  CHECK_THROWS(divecore::build_nine_stage(body, bad), std::domain_error);
   return divecore::test::report("test_construction");
 }

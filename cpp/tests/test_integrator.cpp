@@ -431,7 +431,7 @@ void test_bad_arguments() {
                            Vector2d start = Vector2d(1, 0)) -> std::string {
     try {
       ode::integrate(oscillator, t0, start, t_end, options);
-    } catch (const std::invalid_argument& e) {
+    } catch (const std::logic_error& e) {  // invalid_argument (not finite) or domain_error (out of range)
       return e.what();
     }
     return "no exception";
@@ -466,8 +466,8 @@ void test_bad_arguments() {
   CHECK(message(options) == "integrate: safety = 1.5 is outside (0, 1]");
   const auto g = [](double, const Vector2d& y) { return y[0]; };
   CHECK_THROWS(ode::integrate(oscillator, 0.0, y0, 1.0, ode::Event(g, 2), good), std::invalid_argument);
-  CHECK_THROWS(ode::integrate(oscillator, 0.0, y0, 1.0, ode::Event(g, 1, -1.0), good), std::invalid_argument);
-  CHECK_THROWS(ode::integrate(oscillator, 0.0, y0, 1.0, ode::Event(g, 1, 1e-12, 0), good), std::invalid_argument);
+  CHECK_THROWS(ode::integrate(oscillator, 0.0, y0, 1.0, ode::Event(g, 1, -1.0), good), std::domain_error);
+  CHECK_THROWS(ode::integrate(oscillator, 0.0, y0, 1.0, ode::Event(g, 1, 1e-12, 0), good), std::domain_error);
   CHECK(message(good) == "no exception");
 }
 

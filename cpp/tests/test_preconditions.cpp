@@ -45,7 +45,9 @@ int main() {
   const Body body = Body::frohlich();
   divecore::Segment segment = body.segments()[1];
   segment.mass = -1;
-  CHECK_THROWS_WITH(divecore::check_segment(segment), std::invalid_argument, "left_arm", "mass = -1", "(0, inf)");
+  CHECK_THROWS_WITH(divecore::check_segment(segment), std::domain_error, "left_arm", "mass = -1", "(0, inf)");
+  segment.mass = kNaN;
+  CHECK_THROWS_WITH(divecore::check_segment(segment), std::invalid_argument, "left_arm", "mass = nan", "not finite");
   segment = body.segments()[1];
   segment.inertia(0, 1) = 0.1;
   CHECK_THROWS_WITH(divecore::check_segment(segment), std::invalid_argument, "inertia", "not symmetric");
@@ -65,11 +67,15 @@ int main() {
   {
     std::vector<divecore::Segment> segments = body.segments();
     segments[2].parent = 5;
-    CHECK_THROWS_WITH(Body(segments, body.coordinates()), std::invalid_argument, "right_arm", "parent = 5", "[0, 2)");
+    CHECK_THROWS_WITH(Body(segments, body.coordinates()), std::domain_error, "right_arm", "parent = 5", "[0, 2)");
     segments = body.segments();
     segments[2].coordinate = 7;
-    CHECK_THROWS_WITH(Body(segments, body.coordinates()), std::invalid_argument, "coordinate = 7", "[0, 2)");
-    CHECK_THROWS_WITH(Body({}, {}), std::invalid_argument, "1 to 16 segments, got 0");
+    CHECK_THROWS_WITH(Body(segments, body.coordinates()), std::domain_error, "coordinate = 7", "[0, 2)");
+    segments = body.segments();
+    segments[0].parent = 0;
+    CHECK_THROWS_WITH(Body(segments, body.coordinates()), std::invalid_argument, "reference segment", "got 0");
+    CHECK_THROWS_WITH(Body({}, {}), std::domain_error, "1 to 16 segments, got 0");
+    CHECK_THROWS_WITH(Body(body.segments(), std::vector<std::string>(17, "a")), std::domain_error, "at most", "got 17");
     CHECK_THROWS_WITH(Body(body.segments(), body.coordinates(), {{0, pi}}), std::invalid_argument, "1 shape ranges for 2");
     CHECK_THROWS_WITH(Body(body.segments(), body.coordinates(), {{0, pi}, {1, 1}}), std::invalid_argument, "alpha_r",
                       "lower < upper");
@@ -164,18 +170,63 @@ int main() {
   CHECK_THROWS_WITH(divecore::sample_sequence(body, {hl}, L0, q0, {0.1, 0.05}), std::invalid_argument,
                     "times[1] = 0.05 is before times[0] = 0.1");
   CHECK_THROWS_WITH(divecore::sample_sequence(body, {hl}, L0, q0, {-1}), std::domain_error, "times = -1");
-  CHECK_THROWS_WITH(divecore::sample_sequence(body, {hl}, L0, q0, {0.5}), std::invalid_argument, "past the end");
+  CHECK_THROWS_WITH(divecore::sample_sequence(body, {hl}, L0, q0, {0.5}), std::domain_error, "past the end");
+
+  // The integrator and the quadratures: non-finite settings are malformed, finite ones out of range a domain error.
+  {
+    const auto decay = [](double, const Eigen::Vector2d& y, Eigen::Vector2d& dy) { dy = -y; };
+    const Eigen::Vector2d y0(1, 0);
+    divecore::ode::Options<Eigen::Vector2d> ode_options;
+    ode_options.max_steps = 0;
+    CHECK_THROWS_WITH(divecore::ode::integrate(decay, 0.0, y0, 1.0, ode_options), std::domain_error, "max_steps = 0",
+                      "[1, inf)");
+    ode_options = {};
+    ode_options.rtol = -1;
+    CHECK_THROWS_WITH(divecore::ode::integrate(decay, 0.0, y0, 1.0, ode_options), std::domain_error, "rtol = -1");
+    ode_options = {};
+    ode_options.atol = Eigen::Vector2d(1e-6, kNaN);
+    CHECK_THROWS_WITH(divecore::ode::integrate(decay, 0.0, y0, 1.0, ode_options), std::invalid_argument, "atol[1] = nan");
+    ode_options = {};
+    ode_options.min_step = -1;
+    CHECK_THROWS_WITH(divecore::ode::integrate(decay, 0.0, y0, 1.0, ode_options), std::domain_error, "min_step = -1");
+    ode_options = {};
+    ode_options.controller.beta = 0.5;
+    CHECK_THROWS_WITH(divecore::ode::integrate(decay, 0.0, y0, 1.0, ode_options), std::domain_error, "beta = 0.5", "[0, 0.2)");
+    const auto g = [](double, const Eigen::Vector2d& y) { return y[0]; };
+    CHECK_THROWS_WITH(divecore::ode::integrate(decay, 0.0, y0, 1.0, divecore::ode::Event(g, 1, 1e-12, 0), {}),
+                      std::domain_error, "event samples = 0");
+    CHECK_THROWS_WITH(divecore::ode::integrate(decay, 0.0, y0, 1.0, divecore::ode::Event(g, 2), {}),
+                      std::invalid_argument, "event direction = 2");
+    CHECK_THROWS_WITH(divecore::GaussLegendre(0), std::domain_error, "GaussLegendre", "n = 0", "[1, inf)");
+    const auto f = [](double u) { return Eigen::Matrix<double, 1, 1>(u); };
+    const Eigen::Matrix<double, 1, 1> tol(1e-10);
+    CHECK_THROWS_WITH(divecore::integrate_adaptive(f, 1.0, 0.0, tol, 0.0, 1), std::domain_error, "a < b");
+    CHECK_THROWS_WITH(divecore::integrate_adaptive(f, 0.0, kNaN, tol, 0.0, 1), std::invalid_argument, "a < b");
+    CHECK_THROWS_WITH(divecore::integrate_adaptive(f, 0.0, 1.0, tol, 0.0, 0), std::domain_error, "panels");
+  }
 
   // Constructions and scans.
   divecore::DiveRequest request;
   request.twists = 0;
-  CHECK_THROWS_WITH(divecore::build_nine_stage(body, request), std::invalid_argument, "twists = 0", "[1, inf)");
+  CHECK_THROWS_WITH(divecore::build_nine_stage(body, request), std::domain_error, "twists = 0", "[1, inf)");
+  request = {};
+  request.somersaults = 0;
+  CHECK_THROWS_WITH(divecore::build_nine_stage(body, request), std::domain_error, "somersaults = 0", "(0, inf)");
+  request = {};
+  request.l = -1;
+  CHECK_THROWS_WITH(divecore::build_five_stage(body, request), std::domain_error, "l = -1", "(0, inf)");
+  request = {};
+  request.l = kInf;
+  CHECK_THROWS_WITH(divecore::build_five_stage(body, request), std::invalid_argument, "l = inf", "not finite");
+  request = {};
+  request.shape_time = -0.25;
+  CHECK_THROWS_WITH(divecore::build_nine_stage(body, request), std::domain_error, "shape_time = -0.25", "(0, inf)");
   request = {};
   request.shape_time = kNaN;
   CHECK_THROWS_WITH(divecore::build_five_stage(body, request), std::invalid_argument, "shape_time = nan");
   request = {};
   request.scan_points = 2;
-  CHECK_THROWS_WITH(divecore::build_nine_stage(body, request), std::invalid_argument, "scan_points = 2", "[8, inf)");
+  CHECK_THROWS_WITH(divecore::build_nine_stage(body, request), std::domain_error, "scan_points = 2", "[8, inf)");
   CHECK_THROWS_WITH(divecore::kick_timing_energies(body, L0, hl, {0.1}, hl, {}), std::invalid_argument, "rest = 'HL'");
   CHECK_THROWS_WITH(divecore::kick_timing_energies(body, L0, Stage::rest("DU", 1), {-0.1}, hl, {}), std::domain_error,
                     "tau = -0.1");
@@ -186,7 +237,8 @@ int main() {
   CHECK_THROWS_WITH(divecore::scan(body, {}, L0, {axis}), std::invalid_argument, "no stages");
   CHECK_THROWS_WITH(divecore::scan(body, {Stage::rest("UD", 0.1), Stage::move("LU", 0.2)}, L0, {axis}), std::invalid_argument,
                     "insert a move or a kick");
-  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {axis}, {}, -1), std::invalid_argument, "threads = -1");
+  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {axis}, {}, -1), std::domain_error, "threads = -1");
+  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {}), std::invalid_argument, "one or two axes");
   CHECK_THROWS_WITH(divecore::scan(body, stages, Vector3d(kInf, 0, 0), {axis}), std::invalid_argument, "L0 = (inf, 0, 0)");
   CHECK_THROWS_WITH(divecore::scan(body, {Stage::rest_at(shape(0, 5), 1)}, L0, {axis}), std::domain_error,
                     "stage 0 ('rest') start shape[1] (alpha_r) = 5");
@@ -195,9 +247,13 @@ int main() {
   CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {empty}), std::invalid_argument, "no values");
   divecore::ScanAxis far = axis;
   far.stage = 9;
-  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {far}), std::invalid_argument, "stage index 9", "[0, 2)");
+  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {far}), std::domain_error, "stage index 9", "[0, 2)");
   divecore::ScanAxis negative = axis;
   negative.values = {-0.5};
   CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {negative}), std::domain_error, "duration = -0.5");
+  divecore::ScanAxis momentum{divecore::ScanParameter::momentum, -1, {0.0}, {}};
+  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {momentum}), std::domain_error, "values = 0", "(0, inf)");
+  momentum.values = {kNaN};
+  CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {momentum}), std::invalid_argument, "values = nan");
   return divecore::test::report("test_preconditions");
 }

@@ -64,11 +64,11 @@ void test_adaptive() {
   CHECK_CLOSE(both[1], 1e6 * std::sin(1.0), 1e-14);
   // preconditions
   const auto f = one([](double x) { return x; });
-  CHECK_THROWS_WITH(integrate_adaptive(f, 1.0, 0.0, Scalar(1e-10), 0.0, 1), std::invalid_argument, "a < b");
+  CHECK_THROWS_WITH(integrate_adaptive(f, 1.0, 0.0, Scalar(1e-10), 0.0, 1), std::domain_error, "a < b");
   CHECK_THROWS_WITH(integrate_adaptive(f, 0.0, NAN, Scalar(1e-10), 0.0, 1), std::invalid_argument, "a < b");
-  CHECK_THROWS_WITH(integrate_adaptive(f, 0.0, 1.0, Scalar(0.0), 0.0, 1), std::invalid_argument, "tolerances");
-  CHECK_THROWS_WITH(integrate_adaptive(f, 0.0, 1.0, Scalar(1e-10), 0.0, 0), std::invalid_argument, "panels");
-  CHECK_THROWS_WITH(integrate_adaptive(f, 0.0, 1.0, Scalar(1e-10), 0.0, 1, 61), std::invalid_argument, "max_depth");
+  CHECK_THROWS_WITH(integrate_adaptive(f, 0.0, 1.0, Scalar(0.0), 0.0, 1), std::domain_error, "tolerances");
+  CHECK_THROWS_WITH(integrate_adaptive(f, 0.0, 1.0, Scalar(1e-10), 0.0, 0), std::domain_error, "panels");
+  CHECK_THROWS_WITH(integrate_adaptive(f, 0.0, 1.0, Scalar(1e-10), 0.0, 1, 61), std::domain_error, "max_depth");
 }
 
 void test_area_and_winding_near_the_pole() {

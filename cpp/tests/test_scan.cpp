@@ -64,6 +64,6 @@ int main() {
   CHECK_THROWS(divecore::scan(body, stages, l3, {}, {}, 1), std::invalid_argument);
   divecore::ScanAxis bad = axis;
   bad.stage = 7;
-  CHECK_THROWS(divecore::scan(body, stages, l3, {bad}, {}, 1), std::invalid_argument);
+  CHECK_THROWS(divecore::scan(body, stages, l3, {bad}, {}, 1), std::domain_error);
   return divecore::test::report("test_scan");
 }

@@ -195,10 +195,10 @@ class Body {
   void validate() {
     const char* fn = "Body";
     const int n = static_cast<int>(segments_.size());
-    DIVECORE_REQUIRE(n >= 1 && n <= kMaxSegments, fn,
-                    "a body has 1 to " + std::to_string(kMaxSegments) + " segments, got " + std::to_string(n));
-    DIVECORE_REQUIRE(static_cast<int>(coordinates_.size()) <= kMaxShape, fn,
-                    "a body has at most " + std::to_string(kMaxShape) + " shape coordinates, got " +
+    DIVECORE_REQUIRE_IN(n >= 1 && n <= kMaxSegments, fn,
+                        "a body has 1 to " + std::to_string(kMaxSegments) + " segments, got " + std::to_string(n));
+    DIVECORE_REQUIRE_IN(static_cast<int>(coordinates_.size()) <= kMaxShape, fn,
+                        "a body has at most " + std::to_string(kMaxShape) + " shape coordinates, got " +
                         std::to_string(coordinates_.size()));
     if (ranges_.empty()) ranges_.assign(coordinates_.size(), ShapeRange{});
     DIVECORE_REQUIRE(ranges_.size() == coordinates_.size(), fn,
@@ -220,11 +220,11 @@ class Body {
                                                  std::to_string(s.parent));
         continue;
       }
-      DIVECORE_REQUIRE(s.parent >= 0 && s.parent < i, fn,
-                      who + ": parent = " + std::to_string(s.parent) + " is outside [0, " + std::to_string(i) +
+      DIVECORE_REQUIRE_IN(s.parent >= 0 && s.parent < i, fn,
+                          who + ": parent = " + std::to_string(s.parent) + " is outside [0, " + std::to_string(i) +
                           ") (parents are listed before their children)");
-      DIVECORE_REQUIRE(s.coordinate >= 0 && s.coordinate < static_cast<int>(coordinates_.size()), fn,
-                      who + ": coordinate = " + std::to_string(s.coordinate) + " is outside [0, " +
+      DIVECORE_REQUIRE_IN(s.coordinate >= 0 && s.coordinate < static_cast<int>(coordinates_.size()), fn,
+                          who + ": coordinate = " + std::to_string(s.coordinate) + " is outside [0, " +
                           std::to_string(coordinates_.size()) + ")");
       s.axis.normalize();
       ++used[s.coordinate];

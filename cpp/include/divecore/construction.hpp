@@ -71,11 +71,11 @@ inline void validate(const char* fn, const DiveRequest& request) {
   require_finite(fn, "somersaults", request.somersaults);
   require_finite(fn, "l", request.l);
   require_finite(fn, "shape_time", request.shape_time);
-  DIVECORE_REQUIRE(request.somersaults > 0, fn, "somersaults = " + format_value(request.somersaults) + " is outside (0, inf)");
-  DIVECORE_REQUIRE(request.twists >= 1, fn, "twists = " + std::to_string(request.twists) + " is outside [1, inf)");
-  DIVECORE_REQUIRE(request.l > 0, fn, "l = " + format_value(request.l) + " is outside (0, inf)");
-  DIVECORE_REQUIRE(request.shape_time > 0, fn, "shape_time = " + format_value(request.shape_time) + " is outside (0, inf)");
-  DIVECORE_REQUIRE(request.scan_points >= 8, fn, "scan_points = " + std::to_string(request.scan_points) + " is outside [8, inf)");
+  DIVECORE_REQUIRE_IN(request.somersaults > 0, fn, "somersaults = " + format_value(request.somersaults) + " is outside (0, inf)");
+  DIVECORE_REQUIRE_IN(request.twists >= 1, fn, "twists = " + std::to_string(request.twists) + " is outside [1, inf)");
+  DIVECORE_REQUIRE_IN(request.l > 0, fn, "l = " + format_value(request.l) + " is outside (0, inf)");
+  DIVECORE_REQUIRE_IN(request.shape_time > 0, fn, "shape_time = " + format_value(request.shape_time) + " is outside (0, inf)");
+  DIVECORE_REQUIRE_IN(request.scan_points >= 8, fn, "scan_points = " + std::to_string(request.scan_points) + " is outside [8, inf)");
 }
 
 /// Times t > 0 in a rigid twisting stage where L_x = s a_x cn(omega (t + c)) = 0, i.e.

@@ -441,7 +441,7 @@ inline Trajectory sample_sequence(const Body& body, const std::vector<Stage>& st
     record(times[next], detail::start_state(L, q), static_cast<int>(stages.size() - 1), stage, stage.duration());
     ++next;
   }
-  DIVECORE_REQUIRE(next == times.size(), fn, "times run past the end of the sequence (" + detail::format_value(offset) + " s)");
+  DIVECORE_REQUIRE_IN(next == times.size(), fn, "times run past the end of the sequence (" + detail::format_value(offset) + " s)");
   return out;
 }
 

@@ -23,15 +23,15 @@ struct Tolerance {
   template <class Derived>
   Tolerance(const Eigen::MatrixBase<Derived>& v) : value(v), uniform(false) {}  // NOLINT: implicit by design
 
-  /// Throws std::invalid_argument ("fn: rtol = -1 is outside (0, inf)", or "rtol[3] = ..." for a
-  /// per-component tolerance) unless every component is finite and positive.
+  /// Throws std::invalid_argument for a non-finite component, std::domain_error ("fn: rtol = -1 is
+  /// outside (0, inf)", or "rtol[3] = ..." for a per-component tolerance) for one not positive.
   void validate(const char* fn, const char* name) const {
     for (int i = 0; i < value.size(); ++i) {
       const double v = value[i];
       if (std::isfinite(v) && v > 0) continue;
       const std::string arg = uniform ? std::string(name) : std::string(name) + "[" + std::to_string(i) + "]";
       detail::require_finite(fn, arg.c_str(), v);
-      DIVECORE_REQUIRE(false, fn, arg + " = " + detail::format_value(v) + " is outside (0, inf)");
+      detail::fail_range(fn, arg + " = " + detail::format_value(v) + " is outside (0, inf)");
     }
   }
 };
@@ -53,12 +53,12 @@ struct ControllerParameters {
   double max_factor = 10.0;  ///< h_new / h <= max_factor
   double beta = 0.04;        ///< PI stabilisation (Gustafsson); 0 gives the classical I controller
 
-  /// Throws std::invalid_argument naming the first parameter outside its range:
-  /// 0 < safety <= 1, 0 < min_factor <= 1 <= max_factor, 0 <= beta < 0.2.
+  /// Throws std::invalid_argument (not finite) or std::domain_error naming the first parameter
+  /// outside its range: 0 < safety <= 1, 0 < min_factor <= 1 <= max_factor, 0 <= beta < 0.2.
   void validate(const char* fn) const {
     const auto check = [fn](bool ok, const char* arg, double v, const char* range) {
       detail::require_finite(fn, arg, v);
-      if (!ok) DIVECORE_REQUIRE(false, fn, std::string(arg) + " = " + detail::format_value(v) + " is outside " + range);
+      detail::require_in(ok, fn, arg, v, range);
     };
     check(safety > 0 && safety <= 1, "safety", safety, "(0, 1]");
     check(min_factor > 0 && min_factor <= 1, "min_factor", min_factor, "(0, 1]");

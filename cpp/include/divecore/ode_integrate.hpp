@@ -90,11 +90,11 @@ struct Result {
 
 namespace detail {
 
-/// Throws std::invalid_argument "fn: arg = v is outside range" (the message is built only then:
-/// a successful check allocates nothing).
+/// Throws std::invalid_argument if v is not finite, else std::domain_error "fn: arg = v is outside
+/// range" unless ok (the message is built only then: a successful check allocates nothing).
 inline void require_within(bool ok, const char* fn, const char* arg, double v, const char* range) {
   divecore::detail::require_finite(fn, arg, v);
-  if (!ok) divecore::detail::require(false, fn, std::string(arg) + " = " + divecore::detail::format_value(v) + " is outside " + range);
+  divecore::detail::require_in(ok, fn, arg, v, range);
 }
 
 template <class State>
@@ -113,7 +113,7 @@ void validate_options(const char* fn, double t0, const State& y0, double t_end, 
   require_within(options.max_step >= 0, fn, "max_step", options.max_step, "[0, inf)");
   require_within(options.min_step >= 0, fn, "min_step", options.min_step, "[0, inf)");
   if (options.max_steps < 1) {
-    divecore::detail::require(false, fn, "max_steps = " + std::to_string(options.max_steps) + " is outside [1, inf)");
+    divecore::detail::fail_range(fn, "max_steps = " + std::to_string(options.max_steps) + " is outside [1, inf)");
   }
   options.controller.validate(fn);
 }
@@ -125,7 +125,7 @@ void validate_event(const char* fn, const Event<G>& event) {
   }
   require_within(event.time_tolerance >= 0, fn, "event time_tolerance", event.time_tolerance, "[0, inf)");
   if (event.samples < 1) {
-    divecore::detail::require(false, fn, "event samples = " + std::to_string(event.samples) + " is outside [1, inf)");
+    divecore::detail::fail_range(fn, "event samples = " + std::to_string(event.samples) + " is outside [1, inf)");
   }
 }
 

@@ -58,6 +58,11 @@ inline void require_in(bool ok, const char* fn, const char* arg, double v, const
   throw std::invalid_argument(std::string(fn) + ": " + what);
 }
 
+/// Throws std::domain_error with "fn: what": a finite value outside its valid range.
+[[noreturn]] inline void fail_range(const char* fn, const std::string& what) {
+  throw std::domain_error(std::string(fn) + ": " + what);
+}
+
 /// Throws std::invalid_argument with "fn: what" unless ok. (Use DIVECORE_REQUIRE where the
 /// message is built from pieces: it builds it only on failure, so hot paths do not allocate.)
 inline void require(bool ok, const char* fn, const std::string& what) {
@@ -69,8 +74,15 @@ inline void require(bool ok, const char* fn, const char* what) {
 
 }  // namespace divecore::detail
 
-/// Throws std::invalid_argument("fn: what") unless ok; `what` is evaluated only on failure.
+/// Throws std::invalid_argument("fn: what") unless ok (malformed input); `what` is evaluated only on failure.
 #define DIVECORE_REQUIRE(ok, fn, what)                       \
   do {                                                      \
     if (!(ok)) ::divecore::detail::fail((fn), (what));      \
+  } while (0)
+
+/// Throws std::domain_error("fn: what") unless ok (a finite value outside its valid range, e.g. a
+/// count or an index; require_in for a double); `what` is evaluated only on failure.
+#define DIVECORE_REQUIRE_IN(ok, fn, what)                     \
+  do {                                                      \
+    if (!(ok)) ::divecore::detail::fail_range((fn), (what)); \
   } while (0)

@@ -18,7 +18,7 @@ struct GaussLegendre {
   std::vector<double> nodes, weights;
 
   explicit GaussLegendre(int n) : nodes(n), weights(n) {
-    DIVECORE_REQUIRE(n >= 1, "GaussLegendre", "n must be at least 1");
+    DIVECORE_REQUIRE_IN(n >= 1, "GaussLegendre", "n = " + std::to_string(n) + " is outside [1, inf)");
     for (int i = 0; i < (n + 1) / 2; ++i) {
       double x = std::cos(pi * (i + 0.75) / (n + 0.5));
       double derivative = 1;
@@ -97,12 +97,15 @@ std::pair<Value, Value> gauss_kronrod15(F&& f, double a, double b) {
 template <class Value, class F>
 Value integrate_adaptive(F&& f, double a, double b, const Value& absolute, double relative, int panels,
                          int max_depth = 40, long budget = 4096) {
-  DIVECORE_REQUIRE(std::isfinite(a) && std::isfinite(b) && a < b, "integrate_adaptive", "needs finite a < b");
-  DIVECORE_REQUIRE((absolute.array() > 0).all() && relative >= 0, "integrate_adaptive",
+  DIVECORE_REQUIRE(std::isfinite(a) && std::isfinite(b), "integrate_adaptive", "needs finite a < b");
+  DIVECORE_REQUIRE_IN(a < b, "integrate_adaptive", "needs finite a < b");
+  DIVECORE_REQUIRE(absolute.allFinite() && std::isfinite(relative), "integrate_adaptive",
                    "tolerances must be > 0 (absolute) and >= 0 (relative)");
-  DIVECORE_REQUIRE(panels >= 1 && max_depth >= 0 && max_depth <= 60, "integrate_adaptive",
-                   "needs panels >= 1 and max_depth in [0, 60]");
-  DIVECORE_REQUIRE(budget >= 0, "integrate_adaptive", "needs a budget >= 0");
+  DIVECORE_REQUIRE_IN((absolute.array() > 0).all() && relative >= 0, "integrate_adaptive",
+                      "tolerances must be > 0 (absolute) and >= 0 (relative)");
+  DIVECORE_REQUIRE_IN(panels >= 1 && max_depth >= 0 && max_depth <= 60, "integrate_adaptive",
+                      "needs panels >= 1 and max_depth in [0, 60]");
+  DIVECORE_REQUIRE_IN(budget >= 0, "integrate_adaptive", "needs a budget >= 0");
   struct Panel {
     double u, v;
     int depth;

@@ -67,7 +67,7 @@ inline ScanPlan validate_scan(const char* fn, const Body& body, const std::vecto
   DIVECORE_REQUIRE(!stages.empty(), fn, "there are no stages");
   require_continuous(fn, stages);
   DIVECORE_REQUIRE(axes.size() == 1 || axes.size() == 2, fn, "a scan has one or two axes");
-  DIVECORE_REQUIRE(threads >= 0, fn, "threads = " + std::to_string(threads) + " is outside [1, inf) (0: all cores)");
+  DIVECORE_REQUIRE_IN(threads >= 0, fn, "threads = " + std::to_string(threads) + " is outside [1, inf) (0: all cores)");
   require_finite_vector(fn, "L0", L0);
   DIVECORE_REQUIRE(L0.norm() > 0, fn, "L0 = (0, 0, 0): the momentum must be non-zero");
   for (std::size_t s = 0; s < stages.size(); ++s) {
@@ -82,8 +82,8 @@ inline ScanPlan validate_scan(const char* fn, const Body& body, const std::vecto
     DIVECORE_REQUIRE(!axis.values.empty(), fn, "a scan axis has no values (a scan has at least one point)");
     for (double v : axis.values) require_finite(fn, "values", v);
     if (axis.parameter == ScanParameter::duration) {
-      DIVECORE_REQUIRE(axis.stage >= 0 && axis.stage < static_cast<int>(stages.size()), fn,
-                       "stage index " + std::to_string(axis.stage) + " is outside [0, " + std::to_string(stages.size()) + ")");
+      DIVECORE_REQUIRE_IN(axis.stage >= 0 && axis.stage < static_cast<int>(stages.size()), fn,
+                          "stage index " + std::to_string(axis.stage) + " is outside [0, " + std::to_string(stages.size()) + ")");
       DIVECORE_REQUIRE(stages[axis.stage].kind() != StageKind::kick, fn, "a kick has no duration to scan");
       for (double v : axis.values) require_in(v >= 0, fn, "duration", v, "[0, inf)");
       plan.first_varied = std::min(plan.first_varied, axis.stage);

@@ -35,8 +35,8 @@ struct Segment {
 /// non-zero, direction +-1. (Parents and coordinates are checked by the Body.)
 inline void check_segment(const Segment& s, const char* fn = "Segment") {
   const std::string who = "segment '" + s.name + "'";
-  DIVECORE_REQUIRE(std::isfinite(s.mass) && s.mass > 0, fn,
-                   who + ": mass = " + detail::format_value(s.mass) + " is outside (0, inf)");
+  if (!std::isfinite(s.mass)) detail::require_finite(fn, (who + ": mass").c_str(), s.mass);
+  DIVECORE_REQUIRE_IN(s.mass > 0, fn, who + ": mass = " + detail::format_value(s.mass) + " is outside (0, inf)");
   detail::require_symmetric(fn, who + ": inertia", s.inertia);
   detail::require_physical_moments(fn, who + ": inertia",
                                    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s.inertia, Eigen::EigenvaluesOnly).eigenvalues());
