@@ -5,6 +5,7 @@ NOTES.md measures the difference at about 0.1 %. Printed entries are compared to
 plus half a unit of their last printed digit; each test names its table or figure.
 """
 
+import json
 import math
 
 import numpy as np
@@ -195,3 +196,41 @@ def test_twists_must_be_a_whole_number_type():
     with pytest.raises(TypeError, match="twists"):
         divecore.build_dive(1.5, True)
     assert divecore.build_dive(1.5, 5.0).twists == 5
+
+
+def test_the_mechanism_is_chosen_in_cpp_and_carried_on_the_result():
+    # 'auto': nine-stage where it exists (the 513XD), else five-stage (1 twist is fewer than the
+    # nine-stage arm moves make at l * tau_shape = 25); the result carries what was built.
+    nine = divecore.build_dive(1.5, 5, L, 0.25)
+    assert nine.mechanism == nine._dive.mechanism == "nine-stage" and len(nine.stages) == 9
+    five = divecore.build_dive(1.5, 1, L, 0.25)
+    assert five.mechanism == five._dive.mechanism == "five-stage" and len(five.stages) == 5
+    forced = divecore.build_dive(1.5, 1, L, 0.25, mechanism="five-stage")
+    assert forced.mechanism == "five-stage" and forced.total_time == five.total_time
+    assert divecore.build_dive(1.5, 5, L, 0.25, mechanism="nine-stage").total_time == nine.total_time
+    with pytest.raises(divecore.DiveImpossible, match="1 twist is fewer than this mechanism gives.*3 twists"):
+        divecore.build_dive(1.5, 1, L, 0.25, mechanism="nine-stage")
+    # Too few somersaults is not a reason to change mechanism.
+    with pytest.raises(divecore.DiveImpossible, match="pure somersault would be negative"):
+        divecore.build_dive(0.5, 1, L, 0.25)
+    with pytest.raises(ValueError, match="mechanism = 'nine' is not one of auto, nine-stage, five-stage"):
+        divecore.build_dive(1.5, 5, mechanism="nine")
+    with pytest.raises(TypeError, match="mechanism must be a string"):
+        divecore.build_dive(1.5, 5, mechanism=9)
+
+
+def test_five_stage_fields_without_meaning_are_none():
+    five = divecore.build_dive(1.5, 1, L, 0.25)
+    assert five.tau5 is None and five.period5 is None and five.energy5 is None
+    assert five.tau3 == five.summaries[2].duration  # the middle DU rest
+    assert five.tau1 == five.summaries[0].duration == five.summaries[4].duration
+    assert five.period3 > 0 and five.whole_periods5 == math.floor(five.tau3 / five.period3)
+    data = five.to_dict()
+    assert data["mechanism"] == "five-stage"
+    assert data["tau5"] is None and data["period5"] is None and data["energy5"] is None
+    assert data["tau3"] == five.tau3 and data["period3"] == five.period3
+    assert json.loads(five.to_json())["tau5"] is None
+    assert f"({five.whole_periods5} + " in five.table().notes[0] and "T_3" in five.table().notes[0]
+    nine = divecore.build_dive(1.5, 5, L, 0.25)
+    assert nine.tau5 == nine.summaries[4].duration and nine.period5 > 0 and nine.energy5 > 0
+    assert nine.to_dict()["energy5"] == nine.energy5

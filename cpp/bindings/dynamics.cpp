@@ -176,7 +176,9 @@ void bind_dynamics(py::module_& m) {
 
   py::register_exception<divecore::DiveImpossible>(m, "DiveImpossible", PyExc_ValueError);
   py::register_exception<divecore::IntegrationError>(m, "IntegrationError", PyExc_RuntimeError);
-  py::class_<divecore::Dive>(m, "Dive", "A constructed 9-stage dive with realistic moves (sec:513XD).")
+  py::class_<divecore::Dive>(m, "Dive",
+                            "A constructed dive with realistic moves: 9-stage (fig:9stage, sec:513XD) or 5-stage (fig:5stage).")
+      .def_property_readonly("mechanism", [](const divecore::Dive& d) { return divecore::mechanism_name(d.mechanism); })
       .def_readonly("stages", &divecore::Dive::stages)
       .def_readonly("summary", &divecore::Dive::summary)
       .def_readonly("period3", &divecore::Dive::period3)
@@ -208,18 +210,15 @@ void bind_dynamics(py::module_& m) {
     r.scan_points = scan_points;
     return r;
   };
-  m.def("_build_nine_stage", [request](const divecore::Body& body, double somersaults, int twists, double l, double shape_time,
-                                       const std::string& profile, double rtol, double atol, int scan_points) {
-    const divecore::DiveRequest r = request(somersaults, twists, l, shape_time, profile, rtol, atol, scan_points);
+  m.def("_build_dive", [request](const divecore::Body& body, double somersaults, int twists, double l, double shape_time,
+                                 const std::string& profile, double rtol, double atol, int scan_points,
+                                 const std::string& mechanism) {
+    divecore::DiveRequest r = request(somersaults, twists, l, shape_time, profile, rtol, atol, scan_points);
+    r.mechanism = divecore::mechanism_from_name(mechanism);
     py::gil_scoped_release release;
-    return divecore::build_nine_stage(body, r);
-  });
-  m.def("_build_five_stage", [request](const divecore::Body& body, double somersaults, int twists, double l, double shape_time,
-                                       const std::string& profile, double rtol, double atol, int scan_points) {
-    const divecore::DiveRequest r = request(somersaults, twists, l, shape_time, profile, rtol, atol, scan_points);
-    py::gil_scoped_release release;
-    return divecore::build_five_stage(body, r);
-  });
+    return divecore::build_dive(body, r);
+  }, "body"_a, "somersaults"_a, "twists"_a, "l"_a, "shape_time"_a, "profile"_a, "rtol"_a, "atol"_a, "scan_points"_a,
+     "mechanism"_a);
 
   m.def("_kick_timing_energies", [](const divecore::Body& body, const Eigen::Vector3d& L0, const divecore::Stage& rest,
                                     const std::vector<double>& taus, const divecore::Stage& move, double rtol, double atol) {

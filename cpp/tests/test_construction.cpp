@@ -30,6 +30,43 @@ int main() {
   CHECK(std::abs(five.summary.twists - 1) < 1e-6);
   CHECK(std::abs(five.summary.somersaults - 1.5) < 1e-9);
 
+  // The automatic choice: nine-stage where it exists, else five-stage; Dive::mechanism says which.
+  CHECK(dive.mechanism == divecore::Mechanism::nine_stage && five.mechanism == divecore::Mechanism::five_stage);
+  const divecore::Dive automatic = divecore::build_dive(body, request);  // 513XD
+  CHECK(automatic.mechanism == divecore::Mechanism::nine_stage && automatic.stages.size() == 9);
+  CHECK(automatic.summary.duration == dive.summary.duration);
+  const divecore::Dive fallback = divecore::build_dive(body, one);  // 1 twist: fewer than the 9-stage moves make
+  CHECK(fallback.mechanism == divecore::Mechanism::five_stage && fallback.stages.size() == 5);
+  CHECK(fallback.summary.duration == five.summary.duration);
+  divecore::DiveRequest forced = one;
+  forced.mechanism = divecore::Mechanism::nine_stage;
+  CHECK_THROWS_WITH(divecore::build_dive(body, forced), divecore::TooFewTwists, "1 twist is fewer than this mechanism gives",
+                    "3 twists");
+  CHECK_THROWS(divecore::build_dive(body, forced), divecore::DiveImpossible);
+  try {
+    divecore::build_nine_stage(body, one);
+  } catch (const divecore::TooFewTwists& e) {
+    CHECK(e.fewest == 3);
+  }
+  forced.mechanism = divecore::Mechanism::five_stage;
+  CHECK(divecore::build_dive(body, forced).mechanism == divecore::Mechanism::five_stage);
+  divecore::DiveRequest two = request;  // 5134D: two twists, five-stage at l * tau_shape = 25
+  two.twists = 2;
+  CHECK(divecore::build_dive(body, two).mechanism == divecore::Mechanism::five_stage);
+  two.mechanism = divecore::Mechanism::five_stage;
+  const divecore::Dive five5 = divecore::build_dive(body, two);
+  CHECK(five5.stages.size() == 5 && std::abs(five5.summary.twists - 2) < 1e-6);
+  CHECK(five5.period5 == 0 && five5.energy5 == 0 && five5.tau5 == 0 && five5.tau3 == five5.stages[2].duration());
+  CHECK(five5.whole_periods5 == static_cast<int>(std::floor(five5.tau3 / five5.period3)));
+  // Other impossibilities are not a reason to change mechanism: too few somersaults stays an error.
+  divecore::DiveRequest half = request;
+  half.somersaults = 0.5;
+  CHECK_THROWS_WITH(divecore::build_dive(body, half), divecore::DiveImpossible, "pure somersault would be negative");
+  CHECK(divecore::mechanism_from_name("auto") == divecore::Mechanism::automatic);
+  CHECK(std::string(divecore::mechanism_name(divecore::Mechanism::five_stage)) == "five-stage");
+  CHECK_THROWS_WITH(divecore::mechanism_from_name("seven-stage"), std::invalid_argument, "mechanism = 'seven-stage'",
+                    "auto, nine-stage, five-stage");
+
   divecore::DiveRequest few = request;
   few.somersaults = 0.5;
   CHECK_THROWS(divecore::build_nine_stage(body, few), divecore::DiveImpossible);

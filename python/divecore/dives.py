@@ -1,4 +1,4 @@
-"""Whole dives with realistic arm moves (sec:513XD): the 9-stage construction for any m, n, l, tau_shape."""
+"""Whole dives with realistic arm moves: the 9-stage (sec:513XD) and 5-stage constructions for any m, n, l, tau_shape."""
 
 from __future__ import annotations
 
@@ -30,8 +30,13 @@ _COLUMNS = [
 
 class DiveResult:
     """A constructed dive: the stages, their summaries (tab:513XD's columns) and the construction's
-    choices (tau_3 at the maximum of E_5, tau_5 for the symmetric return, tau_1 = tau_9 from the
-    somersault condition eq:slowkickphi), with the checks the construction passed."""
+    choices, with the checks the construction passed. The 9-stage dive (fig:9stage): tau_3 at the
+    maximum of E_5, tau_5 for the symmetric return, tau_1 = tau_9 from the somersault condition
+    eq:slowkickphi. The 5-stage dive (fig:5stage: UU LU DU HU UU): tau_3 for the symmetric return,
+    tau_1 = tau_5; there `tau5`, `period5` and `energy5` have no meaning and are None."""
+
+    def _nine(self, value):
+        return value if self._dive.mechanism == "nine-stage" else None
 
     def __init__(self, dive: _core.Dive, name: str | None = None):
         self._dive = dive
@@ -42,23 +47,32 @@ class DiveResult:
     twists = property(lambda self: self._dive.twists, doc="n, the twists asked for")
     l = property(lambda self: self._dive.l, doc="angular momentum l, kg m^2/s")  # noqa: E741
     shape_time = property(lambda self: self._dive.shape_time, doc="tau_shape of every move, s")
-    mechanism = property(lambda self: "nine-stage" if len(self._dive.stages) == 9 else "five-stage",
-                         doc="'nine-stage' (fig:9stage) or 'five-stage' (fig:5stage)")
+    mechanism = property(lambda self: self._dive.mechanism,
+                         doc="what was built: 'nine-stage' (fig:9stage) or 'five-stage' (fig:5stage)")
 
     # What the construction chose and found.
-    stages = property(lambda self: self._dive.stages, doc="the nine Stage objects")
+    stages = property(lambda self: self._dive.stages, doc="the Stage objects (nine, or five)")
     summaries = property(lambda self: list(self._dive.summary.stages), doc="a StageSummary per stage")
     summary = property(lambda self: self._dive.summary, doc="the SequenceSummary with the totals")
     total_time = property(lambda self: self._dive.summary.duration, doc="airborne time, s")
     total_area = property(lambda self: self._dive.summary.area, doc="A = sum of A_i (fig:areas)")
-    tau3 = property(lambda self: self._dive.tau3, doc="time in stage 3 (= tau_7), s: the maximum of E_5 (fig:E5slow)")
-    tau5 = property(lambda self: self._dive.tau5, doc="time in stage 5, s (fig:E7slow)")
-    tau1 = property(lambda self: self._dive.tau1, doc="time in stage 1 (= tau_9), s")
-    period3 = property(lambda self: self._dive.period3, doc="T_3, s")
-    period5 = property(lambda self: self._dive.period5, doc="T_5, s")
-    energy3 = property(lambda self: self._dive.energy3, doc="E_3, J")
-    energy5 = property(lambda self: self._dive.energy5, doc="E_5 = max E_5(tau_3), J")
-    whole_periods5 = property(lambda self: self._dive.whole_periods5, doc="k: tau_5 = (k + fraction) T_5")
+    tau3 = property(lambda self: self._dive.tau3,
+                    doc="time in stage 3, s: 9-stage, tau_3 = tau_7 at the maximum of E_5 (fig:E5slow); 5-stage, "
+                    "the middle DU rest, (k + fraction) T_3 for the symmetric return")
+    tau5 = property(lambda self: self._nine(self._dive.tau5),
+                    doc="time in stage 5, s: 9-stage, the middle UD rest (fig:E7slow); 5-stage, None (stage 5 is "
+                    "the final pure somersault, tau1)")
+    tau1 = property(lambda self: self._dive.tau1,
+                    doc="time in stage 1, s, the pure somersault at each end: tau_1 = tau_9 (9-stage), tau_1 = tau_5 (5-stage)")
+    period3 = property(lambda self: self._dive.period3, doc="T_3 of the DU orbit after the LU move, s (both)")
+    period5 = property(lambda self: self._nine(self._dive.period5),
+                       doc="T_5 of the UD orbit after the HL move, s (9-stage); None in a 5-stage dive")
+    energy3 = property(lambda self: self._dive.energy3, doc="E_3, J (both)")
+    energy5 = property(lambda self: self._nine(self._dive.energy5),
+                       doc="E_5 = max E_5(tau_3), J (9-stage); None in a 5-stage dive")
+    whole_periods5 = property(lambda self: self._dive.whole_periods5,
+                              doc="k, the middle rest's whole periods: tau_5 = (k + fraction) T_5 (9-stage), "
+                              "tau_3 = (k + fraction) T_3 (5-stage)")
     checks = property(
         lambda self: {
             "somersault_error": self._dive.somersault_error,
@@ -95,7 +109,7 @@ class DiveResult:
         return out
 
     def table(self) -> Table:
-        """tab:513XD for this dive."""
+        """tab:513XD for this dive (tab:5stage's layout for a 5-stage dive)."""
         s = self.summary
         title = (
             f"{self.name + ': ' if self.name else ''}{self.somersaults:g} somersaults, {self.twists} twist{'' if self.twists == 1 else 's'}, "
@@ -129,7 +143,8 @@ class DiveResult:
         return Table(title, _COLUMNS, self.rows(), totals=totals, meta=meta, notes=notes)
 
     def to_dict(self) -> dict[str, Any]:
-        """SI units; `area` is A_i (not divided by l^2); `period` is None where infinite."""
+        """SI units; `area` is A_i (not divided by l^2); `period` is None where infinite; `tau5`,
+        `period5` and `energy5` are None in a 5-stage dive."""
 
         def finite(x: float):
             return x if math.isfinite(x) else None
@@ -201,30 +216,24 @@ def build_dive(
     name: str | None = None,
 ) -> DiveResult:
     """The twisting somersault of m somersaults and n twists at angular momentum l (kg m^2/s) with
-    realistic arm moves of `shape_time` seconds (cubic by default, NOTES.md).
+    realistic arm moves of `shape_time` seconds (cubic by default; see the README).
 
     mechanism: 'nine-stage' (fig:9stage, the 513XD's: UU LU DU HL UD LH DU HU UU), 'five-stage'
-    (fig:5stage: UU LU DU HU UU) or 'auto' (nine-stage where it exists, else five-stage).
+    (fig:5stage: UU LU DU HU UU) or 'auto' (nine-stage where it exists, else five-stage: when the
+    nine-stage arm moves alone make more twists than asked for). The choice is made in C++
+    (divecore::build_dive); DiveResult.mechanism says what was built.
     Raises DiveImpossible (a ValueError) with the reason when the mechanism cannot give the dive
     (too few twists for this l * tau_shape, too few somersaults for the twists, no twisting orbit).
     """
-    if mechanism not in ("auto", "nine-stage", "five-stage"):
-        raise ValueError(f"mechanism = {mechanism!r} is not one of auto, nine-stage, five-stage")
     if isinstance(twists, numbers.Real) and not isinstance(twists, bool) and not float(twists).is_integer():
         raise ValueError(f"twists = {twists} must be a whole number (the dive returns to pure somersault)")
     twists = _checks.whole("twists", twists, 1)
     body = resolve_body(body)
     arguments = (body, _checks.real("somersaults", somersaults), twists, _checks.real("l", l),
                  _checks.real("shape_time", shape_time), _checks.text("profile", profile), _checks.real("rtol", rtol),
-                 _checks.real("atol", atol), _checks.whole("scan_points", scan_points, 8))
-    if mechanism == "five-stage":
-        return DiveResult(_core._build_five_stage(*arguments), name)
-    try:
-        return DiveResult(_core._build_nine_stage(*arguments), name)
-    except DiveImpossible as nine:
-        if mechanism == "nine-stage" or "fewer than this mechanism gives" not in str(nine):
-            raise
-        return DiveResult(_core._build_five_stage(*arguments), name)
+                 _checks.real("atol", atol), _checks.whole("scan_points", scan_points, 8),
+                 _checks.text("mechanism", mechanism))
+    return DiveResult(_core._build_dive(*arguments), name)
 
 
 def kick_timing_energies(L0, rest: str, taus, move: str, shape_time: float = 0.25, *, body: Body | None = None,

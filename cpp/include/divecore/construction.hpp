@@ -1,4 +1,4 @@
-/// @file construction.hpp The realistic 9-stage twisting somersault of sec:513XD for any m, n, l and shape time.
+/// @file construction.hpp The realistic 9-stage (sec:513XD) and 5-stage twisting somersaults for any m, n, l and shape time.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,6 +19,29 @@
 
 namespace divecore {
 
+/// Which dive to build: the 9-stage dive of fig:9stage (UU LU DU HL UD LH DU HU UU), the 5-stage
+/// dive of fig:5stage (UU LU DU HU UU), or automatic: the 9-stage dive where it exists, else the
+/// 5-stage one (the 9-stage arm moves alone may make more twists than asked for).
+enum class Mechanism { automatic, nine_stage, five_stage };
+
+/// "auto", "nine-stage", "five-stage".
+inline const char* mechanism_name(Mechanism m) {
+  switch (m) {
+    case Mechanism::automatic: return "auto";
+    case Mechanism::nine_stage: return "nine-stage";
+    case Mechanism::five_stage: return "five-stage";
+  }
+  return "";
+}
+
+/// The Mechanism of a name of mechanism_name; std::invalid_argument for any other.
+inline Mechanism mechanism_from_name(const std::string& name) {
+  for (Mechanism m : {Mechanism::automatic, Mechanism::nine_stage, Mechanism::five_stage}) {
+    if (name == mechanism_name(m)) return m;
+  }
+  throw std::invalid_argument("mechanism = '" + name + "' is not one of auto, nine-stage, five-stage");
+}
+
 /// What to build: m somersaults and n twists at angular momentum l with moves of tau_shape seconds.
 struct DiveRequest {
   double somersaults = 1.5;  ///< m > 0
@@ -28,6 +51,7 @@ struct DiveRequest {
   Profile profile = Profile::cubic;
   double rtol = 1e-10, atol = 1e-10;  ///< integration tolerances of the moves
   int scan_points = 64;               ///< samples of E_5(tau_3) over one period before refining
+  Mechanism mechanism = Mechanism::automatic;  ///< what build_dive builds
 };
 
 /// A request the mechanism cannot satisfy; what() says why in words a coach understands.
@@ -36,17 +60,36 @@ class DiveImpossible : public std::domain_error {
   using std::domain_error::domain_error;
 };
 
+/// The request asks for fewer twists than the mechanism's arm moves alone make at this
+/// l * tau_shape (Mechanism::automatic then builds the 5-stage dive). `fewest` is that number.
+class TooFewTwists : public DiveImpossible {
+ public:
+  TooFewTwists(const std::string& what, int fewest) : DiveImpossible(what), fewest(fewest) {}
+  int fewest;
+};
+
 /// The constructed dive: its stages, their summaries and the numbers the construction chose.
+/// Fields are named after the 9-stage dive's stages; in a 5-stage dive (UU LU DU HU UU) stage 3
+/// is the middle rest, and period5, energy5 and tau5 have no meaning (0).
 struct Dive {
   DiveRequest request;
+  Mechanism mechanism = Mechanism::nine_stage;  ///< what was built: nine_stage or five_stage
   std::vector<Stage> stages;
   SequenceSummary summary;
-  double period3 = 0;        ///< T_3 of the DU orbit after the LU move
-  double period5 = 0;        ///< T_5 of the UD orbit after the HL move
-  double energy3 = 0;        ///< E_3
-  double energy5 = 0;        ///< E_5, the maximum of E_5(tau_3) (fig:E5slow)
-  double tau3 = 0, tau5 = 0, tau1 = 0;  ///< tau_7 = tau_3 and tau_9 = tau_1 by symmetry
-  int whole_periods5 = 0;    ///< k with tau_5 = (k + fraction) T_5
+  double period3 = 0;  ///< T_3 of the DU orbit after the LU move (both mechanisms)
+  double period5 = 0;  ///< 9-stage: T_5 of the UD orbit after the HL move; 5-stage: 0
+  double energy3 = 0;  ///< E_3 (both mechanisms)
+  double energy5 = 0;  ///< 9-stage: E_5, the maximum of E_5(tau_3) (fig:E5slow); 5-stage: 0
+  /// 9-stage: tau_3 = tau_7, at the maximum of E_5; 5-stage: the middle DU rest, (k + fraction)
+  /// T_3 with L_x = 0 at its middle (the symmetric return).
+  double tau3 = 0;
+  /// 9-stage: the middle UD rest, (k + fraction) T_5 with L_x = 0 at its middle; 5-stage: 0
+  /// (stage 5 is the final pure somersault, tau1).
+  double tau5 = 0;
+  double tau1 = 0;  ///< the pure somersault at each end: tau_1 = tau_9 (9-stage), tau_1 = tau_5 (5-stage)
+  /// k, the middle rest's whole periods: tau_5 = (k + fraction) T_5 (9-stage), tau_3 = (k +
+  /// fraction) T_3 (5-stage).
+  int whole_periods5 = 0;
   double somersault_error = 0;  ///< |sum m_i - m|
   double return_error = 0;      ///< |L - (0, l, 0)| / l where the final pure somersault starts
   double twist_error = 0;       ///< |sum n_i - n| up to the final pure somersault
@@ -206,9 +249,10 @@ class Construction {
     const SequenceSummary shortest = run(build(first, 0.0));
     const int fewest = static_cast<int>(std::lround(shortest.twists));
     if (request.twists < fewest) {
-      throw DiveImpossible(std::to_string(request.twists) + " twist" + (request.twists == 1 ? " is" : "s are") +
-                           " fewer than this mechanism gives at l * tau_shape = " + product() + ": the arm moves of " +
-                           mechanism + " alone already make " + std::to_string(fewest) + " twists");
+      throw TooFewTwists(std::to_string(request.twists) + " twist" + (request.twists == 1 ? " is" : "s are") +
+                             " fewer than this mechanism gives at l * tau_shape = " + product() + ": the arm moves of " +
+                             mechanism + " alone already make " + std::to_string(fewest) + " twists",
+                         fewest);
     }
     const int j = first + request.twists - fewest;
     // Each further j adds one period of the middle orbit: eq:mont's 2 E T / l - S per period.
@@ -244,10 +288,13 @@ class Construction {
 /// tau_3, E_9 = E_1 and the return to (0, l, 0); tau_5 spans k + fraction periods T_5 with k chosen
 /// for n twists; tau_1 = tau_9 from the somersault condition eq:slowkickphi. Rests use the exact
 /// solution. The result is checked: somersaults to 1e-9, the return to (0, l, 0), whole twists.
-/// Throws DiveImpossible when no such dive exists, std::invalid_argument for bad arguments.
+/// Throws DiveImpossible when no such dive exists (TooFewTwists when its arm moves alone make more
+/// twists than asked for), std::invalid_argument or std::domain_error for bad arguments.
+/// request.mechanism is not read.
 inline Dive build_nine_stage(const Body& body, const DiveRequest& request) {
   detail::Construction make("build_nine_stage", body, request);
   Dive& dive = make.dive();
+  dive.mechanism = Mechanism::nine_stage;
   const Stage lu = make.move("LU"), hl = make.move("HL"), lh = make.move("LH"), hu = make.move("HU");
   const RigidOrbit orbit3 = make.twist_orbit(lu);
 
@@ -289,9 +336,11 @@ inline Dive build_nine_stage(const Body& body, const DiveRequest& request) {
 
 /// The 5-stage dive of fig:5stage with realistic moves: UU, LU, DU, HU, UU. tau_3 makes the dive
 /// symmetric in time (L_x = 0 at the middle of stage 3), k whole periods T_3 for n twists; tau_1 =
-/// tau_5 from the somersault condition. Checked and thrown like build_nine_stage.
+/// tau_5 from the somersault condition. Checked and thrown like build_nine_stage; period5, energy5
+/// and tau5 stay 0. request.mechanism is not read.
 inline Dive build_five_stage(const Body& body, const DiveRequest& request) {
   detail::Construction make("build_five_stage", body, request);
+  make.dive().mechanism = Mechanism::five_stage;
   const Stage lu = make.move("LU"), hu = make.move("HU");
   const RigidOrbit orbit3 = make.twist_orbit(lu);
   const detail::LxZeros middle_of(orbit3);
@@ -301,6 +350,22 @@ inline Dive build_five_stage(const Body& body, const DiveRequest& request) {
   Dive out = make.finish(middle_of.first, build, "the 5-stage dive", orbit3);
   out.tau3 = out.stages[2].duration();
   return out;
+}
+
+/// The dive request.mechanism names: build_nine_stage, build_five_stage, or for
+/// Mechanism::automatic the 9-stage dive unless it throws TooFewTwists, then the 5-stage dive.
+/// Dive::mechanism says which was built. Throws as those do.
+inline Dive build_dive(const Body& body, const DiveRequest& request) {
+  switch (request.mechanism) {
+    case Mechanism::nine_stage: return build_nine_stage(body, request);
+    case Mechanism::five_stage: return build_five_stage(body, request);
+    case Mechanism::automatic: break;
+  }
+  try {
+    return build_nine_stage(body, request);
+  } catch (const TooFewTwists&) {
+    return build_five_stage(body, request);
+  }
 }
 
 }  // namespace divecore
