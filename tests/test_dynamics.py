@@ -130,6 +130,57 @@ def test_trajectory():
     np.testing.assert_allclose(traj.L[-1], run.end, atol=1e-8 * L)
 
 
+def kick_513xd():
+    # The 513XD's shapes with kicks for the moves (fig:9stagekick), rests of round lengths.
+    return [Stage.rest("UU", 0.2), Stage.kick("LU"), Stage.rest("DU", 0.05), Stage.kick("HL"), Stage.rest("UD", 0.3),
+            Stage.kick("LH"), Stage.rest("DU", 0.05), Stage.kick("HU"), Stage.rest("UU", 0.2)]
+
+
+@pytest.mark.parametrize("make", [paper_513xd, kick_513xd])
+def test_trajectory_running_integrals_end_at_the_run_totals(make):
+    stages = make()
+    traj = divecore.trajectory(stages, samples=301)
+    run = divecore.run(stages)
+    for name in ("dynamic_phase", "area", "twists", "somersaults"):
+        values = getattr(traj, name)
+        assert values.shape == (301,) and values[0] == 0.0
+        assert values[-1] == pytest.approx(getattr(run, name), rel=1e-10, abs=1e-12)
+    # Each stage's increments are its summary's: at the first sample of each stage the running
+    # totals are the sums of the stages before it (a kick's jump is at its time, like L's).
+    starts = np.cumsum([0.0] + [s.duration for s in run.stages])
+    done = np.cumsum([0.0] + [s.twists for s in run.stages])
+    boundary = divecore.trajectory(stages, times=starts)
+    for k, t in enumerate(starts):
+        later = k + 1 if k + 1 < len(stages) and stages[k].kind == "kick" else k  # after the kick
+        assert boundary.t[k] == t
+        assert boundary.twists[k] == pytest.approx(done[min(later, len(stages))], abs=1e-12)
+    assert boundary.somersaults[-1] == pytest.approx(run.somersaults, rel=1e-10)
+
+
+@pytest.mark.parametrize("make", [paper_513xd, kick_513xd])
+def test_trajectory_running_somersault_is_the_orientations(make):
+    # Cabrera's running somersault (dynamic phase - area / l^2) / 2 pi is, at every sample, the
+    # somersault read off the integrated orientation (modulo whole turns).
+    traj = divecore.trajectory(make(), samples=401)
+    phi = np.array([divecore.somersault_angle(q, x) for q, x in zip(traj.q, traj.L)])
+    gap = np.remainder(phi - 2 * math.pi * traj.somersaults + math.pi, 2 * math.pi) - math.pi
+    assert np.max(np.abs(gap)) < 1e-8
+    # Cabrera's formula with one l (each stage's |L| drifts by the integration error, ~1e-10).
+    l = np.linalg.norm(traj.L[0])
+    np.testing.assert_allclose(2 * math.pi * traj.somersaults, traj.dynamic_phase - traj.area / l**2, rtol=1e-8,
+                               atol=1e-7)
+
+
+def test_trajectory_running_twists_are_monotone_in_a_twisting_rest():
+    stages = divecore.build_dive(1.5, 5).stages  # the 513XD
+    start = sum(s.duration for s in stages[:2])
+    for k in (2, 4, 6):  # the DU, UD and DU rests
+        times = start + sum(s.duration for s in stages[2:k]) + np.linspace(0, stages[k].duration, 200, endpoint=False)
+        traj = divecore.trajectory(stages, times=times)
+        assert np.all(traj.stage == k)
+        assert np.all(np.diff(traj.twists) > 0)
+
+
 def test_bad_input():
     with pytest.raises(ValueError, match="duration"):
         Stage.rest("UU", -0.1)

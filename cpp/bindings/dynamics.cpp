@@ -160,6 +160,7 @@ void bind_dynamics(py::module_& m) {
     const py::ssize_t n = static_cast<py::ssize_t>(path.time.size());
     const py::ssize_t dims = body.shape_dimension();
     Array t({n}), L({n, py::ssize_t(3)}), q({n, py::ssize_t(4)}), shape({n, dims}), omega({n, py::ssize_t(3)});
+    Array phase({n}), area({n}), twists({n}), somersaults({n});
     py::array_t<int> stage({n});
     for (py::ssize_t i = 0; i < n; ++i) {
       t.mutable_data()[i] = path.time[i];
@@ -170,8 +171,13 @@ void bind_dynamics(py::module_& m) {
       for (int k = 0; k < 4; ++k) q.mutable_data()[4 * i + k] = path.orientation[i][k];
       for (py::ssize_t k = 0; k < dims; ++k) shape.mutable_data()[dims * i + k] = path.shape[i][k];
       stage.mutable_data()[i] = path.stage[i];
+      phase.mutable_data()[i] = path.dynamic_phase[i];
+      area.mutable_data()[i] = path.area[i];
+      twists.mutable_data()[i] = path.twists[i];
+      somersaults.mutable_data()[i] = path.somersaults[i];
     }
-    return py::dict("t"_a = t, "L"_a = L, "q"_a = q, "shape"_a = shape, "omega"_a = omega, "stage"_a = stage);
+    return py::dict("t"_a = t, "L"_a = L, "q"_a = q, "shape"_a = shape, "omega"_a = omega, "stage"_a = stage,
+                    "dynamic_phase"_a = phase, "area"_a = area, "twists"_a = twists, "somersaults"_a = somersaults);
   });
 
   py::register_exception<divecore::DiveImpossible>(m, "DiveImpossible", PyExc_ValueError);

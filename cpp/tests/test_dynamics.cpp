@@ -173,6 +173,16 @@ int main() {
     CHECK((path.momentum.back() - run.end).norm() < 1e-9 * l);
     CHECK(path.stage.front() == 0 && path.stage.back() == 8);
     for (std::size_t k = 0; k < times.size(); ++k) CHECK(std::abs(path.momentum[k].norm() - l) < 1e-8 * l);
+    // The running integrals start at 0 and end at the run's totals.
+    CHECK(path.dynamic_phase.front() == 0 && path.area.front() == 0 && path.twists.front() == 0);
+    CHECK_CLOSE(path.dynamic_phase.back(), run.dynamic_phase, 1e-12);
+    CHECK_CLOSE(path.area.back(), run.area, 1e-12);
+    CHECK_CLOSE(path.twists.back(), run.twists, 1e-12);
+    CHECK_CLOSE(path.somersaults.back(), run.somersaults, 1e-12);
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      const double phi = divecore::somersault_angle(path.orientation[k], path.momentum[k]);
+      CHECK(std::abs(std::remainder(phi - divecore::two_pi * path.somersaults[k], divecore::two_pi)) < 1e-8);
+    }
   }
 
   // Preconditions.

@@ -80,7 +80,19 @@ def run(
 @dataclass(frozen=True)
 class Trajectory:
     """The motion sampled at times t (s): L (N, 3) in the body frame, q (N, 4) with R(q) body -> space,
-    the shape (N, coordinates), Omega (N, 3) and the index of the stage of each sample."""
+    the shape (N, coordinates), Omega (N, 3) and the index of the stage of each sample (at a stage
+    boundary the later stage), with the running integrals from the start of the sequence, (N,) each:
+
+    dynamic_phase: (1/l) int Omega . L dt, rad (eq:cab).
+    area: A = int F(L) . dL, kg^2 m^4/s^2 (the area of the README, measured by the longitude of L
+        about the body z axis).
+    twists: the winding of L about the body z axis / 2 pi.
+    somersaults: (dynamic_phase - area / l^2) / 2 pi, the running somersault of Cabrera's formula
+        (l of each stage): modulo 1 it is divecore.somersault_angle(q, L) / 2 pi for the default
+        start orientation.
+
+    A kick is instantaneous: its jump in the integrals appears at its time, like the jump of L. At
+    the end the totals are those of run() on the same stages (SequenceSummary)."""
 
     t: np.ndarray
     L: np.ndarray
@@ -88,6 +100,10 @@ class Trajectory:
     shape: np.ndarray
     omega: np.ndarray
     stage: np.ndarray
+    dynamic_phase: np.ndarray
+    area: np.ndarray
+    twists: np.ndarray
+    somersaults: np.ndarray
 
 
 def trajectory(
@@ -104,7 +120,8 @@ def trajectory(
     max_steps: int = 1_000_000,
 ) -> Trajectory:
     """The dense trajectory of `stages` at the given ascending times (default: `samples` equally
-    spaced times over the whole sequence), from the integrator's dense output."""
+    spaced times over the whole sequence), from the integrator's dense output (rests are
+    integrated), with the running dynamic phase, area, twists and somersaults (see Trajectory)."""
     stages = _stages(stages)
     rtol, atol, max_steps = _options(rtol, atol, max_steps)
     body, L0, q0 = _start(body, L0, l, orientation)

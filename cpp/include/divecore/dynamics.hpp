@@ -374,7 +374,10 @@ inline SequenceSummary run_sequence(const Body& body, const std::vector<Stage>& 
 }
 
 /// The motion sampled at given times (seconds from the sequence's start, ascending): L, q, the
-/// shape, Omega, and the index of the stage (at a stage boundary, the later stage; after a kick).
+/// shape, Omega, and the index of the stage (at a stage boundary, the later stage; after a kick),
+/// with the running integrals from the start of the sequence. A kick is instantaneous: its jump
+/// in the integrals appears at its time, like the jump of L. Invariant: at the end the running
+/// totals are run_sequence's (the sums of the stages' summaries).
 struct Trajectory {
   std::vector<double> time;
   std::vector<Eigen::Vector3d> momentum;
@@ -382,8 +385,16 @@ struct Trajectory {
   std::vector<Shape> shape;
   std::vector<Eigen::Vector3d> angular_velocity;
   std::vector<int> stage;
+  std::vector<double> dynamic_phase;  ///< (1/l) int Omega . L dt, rad (eq:cab)
+  std::vector<double> area;           ///< int F(L) . dL, kg^2 m^4 / s^2 (A of the README)
+  std::vector<double> twists;         ///< the winding of L about the body z axis / (2 pi)
+  /// (dynamic_phase - area / l^2) / (2 pi), Cabrera's running somersault (eq:cab), l of each stage.
+  std::vector<double> somersaults;
 };
 
+/// The stages run from L0, q0 and sampled at `times` (ascending, in [0, total duration]) from the
+/// integration's dense output: every rest and move is integrated (exact_rigid is ignored), kicks
+/// are applied as in run_stage. Preconditions: the shape continuous from stage to stage.
 inline Trajectory sample_sequence(const Body& body, const std::vector<Stage>& stages, const Eigen::Vector3d& L0,
                                   const Eigen::Vector4d& q0, const std::vector<double>& times,
                                   const RunOptions& options = {}) {
@@ -404,10 +415,17 @@ inline Trajectory sample_sequence(const Body& body, const std::vector<Stage>& st
   Eigen::Vector3d L = L0;
   Eigen::Vector4d q = q0;
   const double l = L0.norm();
+  // The totals of the stages done, and the l of the running stage (run_stage's: |L| at its start).
+  double phase_done = 0, area_done = 0, twists_done = 0, somersaults_done = 0, l_stage = l;
   const auto record = [&](double t, const MotionState& y, int index, const Stage& stage, double local) {
     const Eigen::Vector3d Lt = y.segment<3>(motion::L);
     const ShapeSchedule& schedule = stage.schedule();
     const StageDynamics rhs(body, schedule, l);
+    const double phase = y[motion::phase] / l_stage;
+    out.dynamic_phase.push_back(phase_done + phase);
+    out.area.push_back(area_done + y[motion::area]);
+    out.twists.push_back(twists_done + y[motion::winding] / detail::two_pi);
+    out.somersaults.push_back(somersaults_done + (phase - y[motion::area] / (l_stage * l_stage)) / detail::two_pi);
     out.time.push_back(t);
     out.momentum.push_back(Lt);
     out.orientation.push_back(y.segment<4>(motion::q).normalized());
@@ -418,6 +436,7 @@ inline Trajectory sample_sequence(const Body& body, const std::vector<Stage>& st
   };
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const Stage& stage = stages[i];
+    l_stage = L.norm();
     StageSummary s;
     if (stage.kind() == StageKind::kick) {
       s = run_stage(body, stage, L, q, integrated);
@@ -434,6 +453,10 @@ inline Trajectory sample_sequence(const Body& body, const std::vector<Stage>& st
     L = s.end;
     q = s.end_orientation;
     offset += stage.duration();
+    phase_done += s.dynamic_phase;
+    area_done += s.area;
+    twists_done += s.twists;
+    somersaults_done += s.somersaults;
   }
   // Samples at the very end: the final state.
   while (!stages.empty() && next < times.size() && times[next] <= offset * (1 + 1e-14)) {
