@@ -160,6 +160,7 @@ void bind_dynamics(py::module_& m) {
     const py::ssize_t n = static_cast<py::ssize_t>(path.time.size());
     const py::ssize_t dims = body.shape_dimension();
     Array t({n}), L({n, py::ssize_t(3)}), q({n, py::ssize_t(4)}), shape({n, dims}), omega({n, py::ssize_t(3)});
+    Array phase({n}), area({n}), twists({n}), somersaults({n});
     py::array_t<int> stage({n});
     for (py::ssize_t i = 0; i < n; ++i) {
       t.mutable_data()[i] = path.time[i];
@@ -170,13 +171,20 @@ void bind_dynamics(py::module_& m) {
       for (int k = 0; k < 4; ++k) q.mutable_data()[4 * i + k] = path.orientation[i][k];
       for (py::ssize_t k = 0; k < dims; ++k) shape.mutable_data()[dims * i + k] = path.shape[i][k];
       stage.mutable_data()[i] = path.stage[i];
+      phase.mutable_data()[i] = path.dynamic_phase[i];
+      area.mutable_data()[i] = path.area[i];
+      twists.mutable_data()[i] = path.twists[i];
+      somersaults.mutable_data()[i] = path.somersaults[i];
     }
-    return py::dict("t"_a = t, "L"_a = L, "q"_a = q, "shape"_a = shape, "omega"_a = omega, "stage"_a = stage);
+    return py::dict("t"_a = t, "L"_a = L, "q"_a = q, "shape"_a = shape, "omega"_a = omega, "stage"_a = stage,
+                    "dynamic_phase"_a = phase, "area"_a = area, "twists"_a = twists, "somersaults"_a = somersaults);
   });
 
   py::register_exception<divecore::DiveImpossible>(m, "DiveImpossible", PyExc_ValueError);
   py::register_exception<divecore::IntegrationError>(m, "IntegrationError", PyExc_RuntimeError);
-  py::class_<divecore::Dive>(m, "Dive", "A constructed 9-stage dive with realistic moves (sec:513XD).")
+  py::class_<divecore::Dive>(m, "Dive",
+                            "A constructed dive with realistic moves: 9-stage (fig:9stage, sec:513XD) or 5-stage (fig:5stage).")
+      .def_property_readonly("mechanism", [](const divecore::Dive& d) { return divecore::mechanism_name(d.mechanism); })
       .def_readonly("stages", &divecore::Dive::stages)
       .def_readonly("summary", &divecore::Dive::summary)
       .def_readonly("period3", &divecore::Dive::period3)
@@ -208,18 +216,15 @@ void bind_dynamics(py::module_& m) {
     r.scan_points = scan_points;
     return r;
   };
-  m.def("_build_nine_stage", [request](const divecore::Body& body, double somersaults, int twists, double l, double shape_time,
-                                       const std::string& profile, double rtol, double atol, int scan_points) {
-    const divecore::DiveRequest r = request(somersaults, twists, l, shape_time, profile, rtol, atol, scan_points);
+  m.def("_build_dive", [request](const divecore::Body& body, double somersaults, int twists, double l, double shape_time,
+                                 const std::string& profile, double rtol, double atol, int scan_points,
+                                 const std::string& mechanism) {
+    divecore::DiveRequest r = request(somersaults, twists, l, shape_time, profile, rtol, atol, scan_points);
+    r.mechanism = divecore::mechanism_from_name(mechanism);
     py::gil_scoped_release release;
-    return divecore::build_nine_stage(body, r);
-  });
-  m.def("_build_five_stage", [request](const divecore::Body& body, double somersaults, int twists, double l, double shape_time,
-                                       const std::string& profile, double rtol, double atol, int scan_points) {
-    const divecore::DiveRequest r = request(somersaults, twists, l, shape_time, profile, rtol, atol, scan_points);
-    py::gil_scoped_release release;
-    return divecore::build_five_stage(body, r);
-  });
+    return divecore::build_dive(body, r);
+  }, "body"_a, "somersaults"_a, "twists"_a, "l"_a, "shape_time"_a, "profile"_a, "rtol"_a, "atol"_a, "scan_points"_a,
+     "mechanism"_a);
 
   m.def("_kick_timing_energies", [](const divecore::Body& body, const Eigen::Vector3d& L0, const divecore::Stage& rest,
                                     const std::vector<double>& taus, const divecore::Stage& move, double rtol, double atol) {
