@@ -153,8 +153,9 @@ def test_Lsphereall_mercator_and_area(dive):
     lon, lat = ax.lines[0].get_xdata(), ax.lines[0].get_ydata()
     x, y, z = ax3.lines[0].get_data_3d()
     np.testing.assert_allclose(np.sqrt(x**2 + y**2 + z**2), dive.l, rtol=1e-7)  # on the L-sphere
+    # the longitude is the integrator's running winding: the unwrapped atan2(L_y, L_x) of the drawn points
     elon, elat = sphere.mercator(np.column_stack([x, y, z]))
-    np.testing.assert_array_equal(lon, elon)
+    np.testing.assert_allclose(lon, elon, rtol=0, atol=1e-8)  # the winding is integrated (rtol 1e-10)
     np.testing.assert_array_equal(lat, elat)
     assert np.all(np.abs(np.diff(lon)) < math.pi)  # the mod 2 pi is removed
     # the dive starts and ends in pure somersault, (0, l, 0): longitude pi/2, and winds n times

@@ -1,4 +1,4 @@
-"""Animations of a dive (issue #6, "Animation"): the diver's three segments drawn as solids moving
+"""Animations of a dive: the diver's three segments drawn as solids moving
 through the dive in space, with a clock, the stage's arm code and the running somersault and twist
 counts.
 
@@ -20,10 +20,9 @@ the front and above, so the somersault turns in the picture plane), hidden faces
 painted far to near (segment by segment, by the depth of their centres) and shaded by the cosine between their normal and a light fixed to the viewer;
 the trunk's back (local x < 0) is darker than its front, which makes the twist visible.
 
-Running counts: the somersault is Cabrera's angle `somersault_angle(q, L)` (dynamic minus
-geometric phase, NOTES.md) unwrapped over 2 pi, the twist the unwrapped longitude
-atan2(L_y, L_x) of L about the body z axis over 2 pi, both computed on a fine grid and zero at
-take-off; at the end they are the dive's sum m_i and sum n_i.
+Running counts: the trajectory's own running integrals (`divecore.Trajectory`): the somersault is
+Cabrera's, (dynamic phase - area / l^2) / 2 pi (eq:cab), the twist the winding of L about the body
+z axis / 2 pi, both zero at take-off; at the end they are the dive's sum m_i and sum n_i.
 
 Timing: frame k shows the dive at t_k = k speed / fps (real time for speed = 1, slow motion for
 speed < 1); there are ceil(T fps / speed) frames (at least 2) and the last one shows the end of the
@@ -58,7 +57,6 @@ _LIGHT = np.array([-0.35, 0.55, 0.76])  # in viewer coordinates (right, up, towa
 _AZIMUTH, _ELEVATION = math.radians(22.0), math.radians(14.0)
 _SUPERSAMPLE = 2
 _N_LAT, _N_LON = 10, 20
-_DENSE_PER_SECOND = 1500  # samples per second of dive for the running counts
 
 
 class Frame(NamedTuple):
@@ -136,12 +134,6 @@ class _Motion(NamedTuple):
     name: str
 
 
-def _counts(t, q, L) -> tuple[np.ndarray, np.ndarray]:
-    phi = np.unwrap(np.array([_core.somersault_angle(qi, Li) for qi, Li in zip(q, L)]))
-    lon = np.unwrap(np.arctan2(L[:, 1], L[:, 0]))
-    return (phi - phi[0]) / (2 * math.pi), (lon - lon[0]) / (2 * math.pi)
-
-
 def _total_time(source) -> float:
     if hasattr(source, "total_time"):
         return float(source.total_time)
@@ -152,7 +144,8 @@ def _total_time(source) -> float:
 
 
 def _motion(source, times: np.ndarray, body: Body | None, l: float | None) -> _Motion:  # noqa: E741
-    """The state at the frame times of a DiveResult, a sequence of Stage or a Trajectory."""
+    """The state at the frame times of a DiveResult, a sequence of Stage or a Trajectory; the running
+    counts are the trajectory's own integrals (Cabrera's somersault and the winding of L)."""
     from ..dynamics import trajectory
 
     if hasattr(source, "t") and hasattr(source, "q") and hasattr(source, "L"):  # a Trajectory
@@ -163,22 +156,19 @@ def _motion(source, times: np.ndarray, body: Body | None, l: float | None) -> _M
     stages = list(source.stages if hasattr(source, "stages") else source)
     if not stages:
         raise ValueError("dive_or_stages has no stages")
-    total = float(sum(s.duration for s in stages))
-    dense = np.linspace(0.0, total, max(200, int(_DENSE_PER_SECOND * total)))
-    grid = np.union1d(dense, times)
+    grid = np.unique(times)
     kwargs = {"l": l} if body is None else {"l": l, "body": body}
     tr = trajectory(stages, grid, **kwargs)
-    m, n = _counts(tr.t, tr.q, tr.L)
     k = np.searchsorted(grid, times)
-    return _Motion(times, tr.q[k], tr.shape[k], np.asarray(tr.stage)[k].astype(int), m[k], n[k],
-                   [s.code for s in stages], name)
+    return _Motion(times, tr.q[k], tr.shape[k], np.asarray(tr.stage)[k].astype(int), tr.somersaults[k],
+                   tr.twists[k], [s.code for s in stages], name)
 
 
 def _from_trajectory(tr, times: np.ndarray) -> _Motion:
     t = np.asarray(tr.t, dtype=float)
     q = np.asarray(tr.q, dtype=float)
-    L = np.asarray(tr.L, dtype=float)
-    m, n = _counts(t, q, L)
+    m = np.asarray(tr.somersaults, dtype=float) - float(tr.somersaults[0])
+    n = np.asarray(tr.twists, dtype=float) - float(tr.twists[0])
     tt = times + t[0]
     k = np.clip(np.searchsorted(t, tt, side="right") - 1, 0, len(t) - 2)
     w = np.clip((tt - t[k]) / np.where(t[k + 1] > t[k], t[k + 1] - t[k], 1.0), 0.0, 1.0)
@@ -191,8 +181,7 @@ def _from_trajectory(tr, times: np.ndarray) -> _Motion:
     stage = np.asarray(tr.stage).astype(int)
     stg = np.where(w < 0.5, stage[k], stage[k + 1])
     codes = [f"stage {i + 1}" for i in range(int(stage.max()) + 1)]
-    return _Motion(times, qi, shp, stg, (1 - w) * m[k] + w * m[k + 1], (1 - w) * n[k] + w * n[k + 1],
-                   codes, "")
+    return _Motion(times, qi, shp, stg, (1 - w) * m[k] + w * m[k + 1], (1 - w) * n[k] + w * n[k + 1], codes, "")
 
 
 # --------------------------------------------------------------------------------------------------

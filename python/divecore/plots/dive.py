@@ -13,7 +13,7 @@ from ..body import resolve_body
 from ..dives import build_dive, kick_timing_energies
 from ..dynamics import trajectory
 from ._common import COLORS, MOMENTUM, add_3d, check_samples, figure
-from .sphere import mercator, mercator_axes, shade_area, sphere
+from .sphere import mercator_axes, shade_area, sphere, trajectory_mercator
 
 __all__ = ["E5slow", "E7slow", "Lqfullcurve", "Lsphereall", "areas"]
 
@@ -82,7 +82,7 @@ def E7slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, bo
 
     The dive's tau_5 = (k + f) T_5; the figure shows tau_5 mod T_5. Lines: [0] the curve (it contains
     f T_5), [1] the vertical dashed line at f T_5, [2] the minimum (f T_5, E_7) as a marker, [3] E_3
-    (horizontal, dotted): the minimum touches it (a tangency, NOTES.md).
+    (horizontal, dotted): the minimum touches it (a tangency, docs/conventions.md).
     """
     samples = check_samples(samples)
     dive = _dive(dive, somersaults, twists, l, shape_time, body)
@@ -167,7 +167,7 @@ def Lsphereall(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25
     samples = check_samples(samples)
     dive = _dive(dive, somersaults, twists, l, shape_time, body)
     path, bounds = _dive_path(dive, samples, body)
-    lon, lat = mercator(path.L)
+    lon, lat = trajectory_mercator(path)
     at = np.searchsorted(path.t, bounds)
     fig = figure(figsize=(13.0, 5.2))
     gs = fig.add_gridspec(1, 3, width_ratios=[1.0, 0.08, 2.0], left=0.03, right=0.98, bottom=0.12, top=0.88)
@@ -204,7 +204,7 @@ def areas(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, bod
     samples = check_samples(samples)
     dive = _dive(dive, somersaults, twists, l, shape_time, body)
     path, bounds = _dive_path(dive, samples, body)
-    lon, lat = mercator(path.L)
+    lon, lat = trajectory_mercator(path)
     at = np.searchsorted(path.t, bounds)
     inner = list(range(1, len(dive.stages) - 1))  # stage indices 1..n-2 (stages 2..n-1)
     ncol = min(4, len(inner))

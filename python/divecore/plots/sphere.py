@@ -10,7 +10,7 @@ import numpy as np
 from .._core import RigidOrbit
 from ._common import MOMENTUM
 
-__all__ = ["mercator", "orbit_points", "principal_separatrices", "sphere", "mercator_axes", "shade_area"]
+__all__ = ["trajectory_mercator", "mercator", "orbit_points", "principal_separatrices", "sphere", "mercator_axes", "shade_area"]
 
 PI = math.pi
 
@@ -20,6 +20,16 @@ def mercator(L) -> tuple[np.ndarray, np.ndarray]:
     unwrapped along the path (the mod 2 pi removed), latitude asin(L_z / |L|)."""
     L = np.asarray(L, dtype=float)
     lon = np.unwrap(np.arctan2(L[..., 1], L[..., 0]))
+    lat = np.arcsin(np.clip(L[..., 2] / np.linalg.norm(L, axis=-1), -1.0, 1.0))
+    return lon, lat
+
+
+def trajectory_mercator(path) -> tuple[np.ndarray, np.ndarray]:
+    """(longitude, latitude) in rad along a `divecore.Trajectory`: the longitude is the start's
+    atan2(L_y, L_x) plus 2 pi times the trajectory's own running twists (the integrator's winding, so
+    no unwrapping is guessed between samples), the latitude asin(L_z / |L|)."""
+    L = np.asarray(path.L, dtype=float)
+    lon = math.atan2(L[0, 1], L[0, 0]) + 2 * PI * np.asarray(path.twists, dtype=float)
     lat = np.arcsin(np.clip(L[..., 2] / np.linalg.norm(L, axis=-1), -1.0, 1.0))
     return lon, lat
 
