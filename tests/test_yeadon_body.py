@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
 import pytest
@@ -14,16 +13,14 @@ import divecore  # noqa: E402
 from divecore.body import body_to_dict, combine, resolve_body, validate_body_dict  # noqa: E402
 from divecore.body.yeadon import (  # noqa: E402
     ARM_SEGMENTS,
+    SAMPLE_MEASUREMENTS,
     TRUNK_SEGMENTS,
     YEADON_TO_BODY,
     body_dict_from_yeadon,
     body_from_yeadon,
 )
 
-MALE1 = os.path.join(os.path.dirname(__file__), "..", "..", "shared", "data", "yeadon", "male1.txt")
-if not os.path.isfile(MALE1):  # the shared data live next to the repository
-    MALE1 = "/work/shared/data/yeadon/male1.txt"
-pytestmark = pytest.mark.skipif(not os.path.isfile(MALE1), reason="yeadon sample male1.txt not found")
+MALE1 = SAMPLE_MEASUREMENTS  # yeadon's sample athlete, shipped in divecore/body/data
 
 P = YEADON_TO_BODY
 SHAPES = [(0.0, 0.0), (math.pi, math.pi), (0.0, math.pi), (math.pi, 0.0), (math.pi / 3, 0.0), (0.4, 2.1), (1.2, 1.2)]
@@ -156,7 +153,7 @@ def test_posed_inertia_against_yeadon_posed_segments(body, human, shape):
 
 
 def test_yeadon_posed_whole_body_inertia_is_the_known_trap(body):
-    """Issue #8: yeadon's posed Human.inertia uses R^T I R; at an oblique arm angle it differs
+    """yeadon's posed Human.inertia uses R^T I R; at an oblique arm angle it differs
     from the correct value (here in the sign of the arm's own product of inertia). If yeadon fixes
     this the test tells us: then both agree."""
     al = math.pi / 3
@@ -211,6 +208,7 @@ def test_513xd_for_male1_says_why_then_builds_with_faster_moves(body):
 def test_resolve_hook(body):
     b = resolve_body("yeadon:" + MALE1)
     assert np.array_equal(b.inertia(1.0, 2.0), body.inertia(1.0, 2.0))
+    assert np.array_equal(resolve_body("yeadon:sample").inertia(1.0, 2.0), body.inertia(1.0, 2.0))
     with pytest.raises(ValueError, match="yeadon:PATH"):
         resolve_body("yeadon")
     with pytest.raises(ValueError, match="needs the path"):

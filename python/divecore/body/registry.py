@@ -13,7 +13,7 @@ from typing import Any, Callable, Mapping, NamedTuple, Optional
 from .._core import Body
 from .files import body_from_dict, load_body
 from .frohlich import frohlich_from_parts
-from .yeadon import body_from_yeadon
+from .yeadon import SAMPLE_MEASUREMENTS, body_from_yeadon
 
 __all__ = ["DEFAULT_BODY", "NAMED_BODIES", "NamedBody", "body_help", "resolve_body"]
 
@@ -33,7 +33,9 @@ class NamedBody(NamedTuple):
 def _from_yeadon(path: str) -> Body:
     path = path.strip()
     if not path:
-        raise ValueError("body: 'yeadon:' needs the path of a measurement file, e.g. 'yeadon:male1.txt'")
+        raise ValueError("body: 'yeadon:' needs the path of a measurement file, or 'sample' (yeadon:sample)")
+    if path == "sample":
+        return body_from_yeadon(SAMPLE_MEASUREMENTS)
     return body_from_yeadon(os.path.expanduser(path))
 
 
@@ -41,8 +43,8 @@ def _from_yeadon(path: str) -> Body:
 NAMED_BODIES: dict[str, NamedBody] = {
     "frohlich": NamedBody(Body.frohlich, "the paper's Appendix A model, the default"),
     "frohlich-parts": NamedBody(frohlich_from_parts, "Frohlich's twelve parts of tab:dimensions, unrounded"),
-    "yeadon": NamedBody(_from_yeadon, "an athlete's measurement file in yeadon's format, needs divecore[yeadon]",
-                        argument="PATH"),
+    "yeadon": NamedBody(_from_yeadon, "an athlete's measurement file in yeadon's format, or 'sample' for yeadon's "
+                        "sample athlete; needs divecore[yeadon]", argument="PATH"),
 }
 
 #: the body meant by ``resolve_body(None)``

@@ -56,6 +56,7 @@ from .solids import combine
 __all__ = [
     "ARM_SEGMENTS",
     "ROUND_OFF",
+    "SAMPLE_MEASUREMENTS",
     "TRUNK_SEGMENTS",
     "YEADON_TO_BODY",
     "body_dict_from_yeadon",
@@ -63,6 +64,10 @@ __all__ = [
     "load_yeadon_human",
     "yeadon_segment_data",
 ]
+
+#: yeadon's sample measurement file (one male athlete, centimetres; BSD-3-Clause, body/data/README.md),
+#: shipped with divecore: ``--body yeadon:sample``
+SAMPLE_MEASUREMENTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "male1.txt")
 
 #: ours = YEADON_TO_BODY @ yeadon (x forward, y left, z up  <-  x left, y backward, z up)
 YEADON_TO_BODY = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
