@@ -1,4 +1,4 @@
-"""Benchmark 3 (issue #5): the whole 513XD construction, milliseconds, against the same construction in scipy.
+"""Benchmark 3: the whole 513XD construction, milliseconds, against the same construction in scipy.
 
 divecore.build_dive(1.5, 5) (best of --repeat) against a scipy construction written as a user would,
 with the plain-float closed-form right-hand side (b) of bench_scan.py and solve_ivp (RK45, rtol =
@@ -12,7 +12,7 @@ atol = 1e-10) throughout, measured in the same run:
      orbit); which zero is fixed by the twist count (each extra period T5 in stage 5 adds a twist);
   4. tau7 = tau3, stages 6 (LH), 7 (DU), 8 (HU); tau1 = tau9 from the somersault condition
      2 pi m = sum_i (1/l) int Omega . L dt - A / l^2, A = sum_i int F(L) . dL/dt dt,
-     F(L) = l z (y, -x, 0) / (x^2 + y^2) (NOTES.md), with the dynamic phase, the area and the winding
+     F(L) = l z (y, -x, 0) / (x^2 + y^2) (docs/conventions.md), with the dynamic phase, the area and the winding
      integrated alongside L.
 
 Checks that both constructions agree on the total time to 1e-6 relative (and prints tau1, tau3, tau5).

@@ -1,4 +1,4 @@
-"""Benchmark 1 (issue #5): our elliptic functions against scipy.special, 1e6 random elements.
+"""Benchmark 1: our elliptic functions against scipy.special, 1e6 random elements.
 
 Prints ns per element and the ratio scipy / divecore, both measured in this run (the machines are
 shared and noisy; only ratios are comparable between runs). Also checks the two agree.

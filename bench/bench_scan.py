@@ -1,4 +1,4 @@
-"""Benchmark 2 (issue #5): the realistic kick-timing scan E5(tau3), microseconds per timing.
+"""Benchmark 2: the realistic kick-timing scan E5(tau3), microseconds per timing.
 
 After the LU move from L = (0, l, 0) (computed once), for each tau3 in [0, 0.1]: the rigid DU stage
 for tau3, then the HL move (tau_shape = 0.25 s, cubic arms), ending with E5 = L . I(UD)^-1 L / 2;

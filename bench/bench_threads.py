@@ -1,4 +1,4 @@
-"""Benchmark 4 (issue #5): thread scaling of the kick-timing scan, and its peak memory for 1e6 timings.
+"""Benchmark 4: thread scaling of the kick-timing scan, and its peak memory for 1e6 timings.
 
     python bench/bench_threads.py [--timings 40000] [--memory-timings 1000000]
 

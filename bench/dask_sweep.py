@@ -1,4 +1,4 @@
-"""A 2-D sweep l x tau_3 over dask.distributed (issue #5): each task is one native scan call.
+"""A 2-D sweep l x tau_3 over dask.distributed: each task is one native scan call.
 
     pip install "dask[distributed]"     # an optional extra: divecore[dask]
     python bench/dask_sweep.py [--workers 2] [--l 80 140 7] [--tau3 0 0.1 2000]

@@ -1,4 +1,4 @@
-// Benchmark 2 (issue #5), baseline (c): a plain C++ Dormand-Prince 5(4) loop for the realistic
+// Benchmark 2, baseline (c): a plain C++ Dormand-Prince 5(4) loop for the realistic
 // kick-timing scan E5(tau3), written WITHOUT divecore's abstractions: its own Butcher tableau, a
 // plain step-size controller (RMS error norm, safety 0.9, factors 0.2..10, Hairer's initial
 // step, FSAL) and the closed-form right-hand side of app:components (scalar math, 2x2 block

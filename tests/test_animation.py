@@ -1,4 +1,4 @@
-"""The animation (issue #6): frame count and timing, non-blank changing frames, the running counts,
+"""The animation: frame count and timing, non-blank changing frames, the running counts,
 the self-contained HTML player (opened in headless Chromium where one is installed), bad arguments."""
 
 import math

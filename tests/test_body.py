@@ -17,7 +17,7 @@ def body():
 
 def test_layout_and_twist_inertia(body):
     # app:modelparameters: I_s = diag(21.3188, 20.6091, 0.9956), J_t = diag(18.3745, 17.6925, 0.9679).
-    # The segment data give I_s,z = 0.9948 and J_t,z = 0.9671 (NOTES.md erratum: the paper used
+    # The segment data give I_s,z = 0.9948 and J_t,z = 0.9671 (docs/conventions.md erratum: the paper used
     # unrounded segment data), so z is compared with those; x, y agree to the printed digits.
     np.testing.assert_allclose(np.diag(body.inertia(PI, PI)), [21.3188, 20.6091, 0.9948], rtol=1e-5, atol=5e-5)
     for shape in [(0.0, PI), (PI, 0.0)]:
@@ -38,7 +38,7 @@ def test_principal_angle_is_eq_p(body):
 
 def test_constants_are_derived(body):
     # app:components prints a_0..a_7 to 3 decimals; a_6 (1.74744 against 1.748) carries the same
-    # unrounded-data difference as I_s,z = a_6 - 2 a_4 (NOTES.md).
+    # unrounded-data difference as I_s,z = a_6 - 2 a_4 (docs/conventions.md).
     a = np.array(body.abduction_constants())
     printed = np.array([18.298, 0.774, 0.340, 0.038, 0.376, 16.836, 1.748, 0.758])
     tolerance = np.full(8, 5e-4 + 1e-12)
@@ -74,7 +74,7 @@ def test_broadcasting(body):
 
 
 def test_kick_tilts(body):
-    # eq:tilt, fig:fastkicks: X ~ 0.147 and Y ~ 0.330 (3 printed decimals), signs as NOTES.md lists.
+    # eq:tilt, fig:fastkicks: X ~ 0.147 and Y ~ 0.330 (3 printed decimals), signs as docs/conventions.md lists.
     X = -body.tilt("LU")
     Y = body.tilt("HL")
     assert X == pytest.approx(0.147, abs=5e-4)

@@ -111,7 +111,7 @@ def test_dive_513XD_text():
     assert stages[0][header.index("T_i (s)")] == "inf" and stages[8][header.index("T_i (s)")] == "inf"
     assert total[0] == "sum:"
     assert total[header.index("m_i")] == "1.50" and total[header.index("n_i")] == "5.00"
-    assert float(total[header.index("tau_i (s)")]) == pytest.approx(1.80, abs=0.01)  # NOTES.md: 1.800 s
+    assert float(total[header.index("tau_i (s)")]) == pytest.approx(1.80, abs=0.01)  # docs/conventions.md: 1.800 s
     assert len(rows) == 11
 
 
@@ -130,7 +130,7 @@ def test_dive_513XD_json():
     assert sum(s["twists"] for s in stages) == pytest.approx(5.0, abs=1e-6)
     assert d["total_time"] == pytest.approx(sum(s["time"] for s in stages), rel=1e-12)
     assert d["total_area"] == pytest.approx(sum(s["area"] for s in stages), rel=1e-12)
-    # The paper's A = 151392 (a few 1e-3 from the paper's unrounded segment data, NOTES.md).
+    # The paper's A = 151392 (a few 1e-3 from the paper's unrounded segment data, docs/conventions.md).
     assert d["total_area"] == pytest.approx(151392, rel=2e-3)
     # Infinite periods are null (stages 1 and 9, pure somersault); the others finite and positive.
     assert stages[0]["period"] is None and stages[8]["period"] is None
@@ -141,7 +141,7 @@ def test_dive_513XD_json():
         # Column meanings: dynamic phase 2 E tau / l; m_i = (dynamic phase - A_i / l^2) / 2 pi (eq:cab).
         assert s["dynamic_phase"] == pytest.approx(2 * s["energy"] * s["time"] / l, rel=1e-9)
         assert s["somersaults"] == pytest.approx((s["dynamic_phase"] - s["area"] / l**2) / (2 * math.pi), abs=1e-9)
-    for k in (1, 3, 5, 7):  # the moves: tau_shape each, T_i = tau_i / n_i (NOTES.md)
+    for k in (1, 3, 5, 7):  # the moves: tau_shape each, T_i = tau_i / n_i (docs/conventions.md)
         assert stages[k]["time"] == 0.25
         assert stages[k]["period"] == pytest.approx(stages[k]["time"] / stages[k]["twists"], rel=1e-9)
     for k in range(4):  # time reversal symmetry: tau_1 = tau_9, tau_3 = tau_7, E_i = E_(10-i)
@@ -212,7 +212,7 @@ def test_dive_by_numbers_equals_513XD():
 
 @pytest.mark.parametrize("l, shape_time", [(200.0, 0.125), (50.0, 0.5)])
 def test_dive_scaling_law(l, shape_time):
-    # NOTES.md: the equations depend on l only through l * tau_shape; times scale as 1/l, energies and
+    # docs/conventions.md: the equations depend on l only through l * tau_shape; times scale as 1/l, energies and
     # areas as l^2, phases, somersaults and twists not at all.
     ref = dive_json("513XD")
     d = dive_json("513XD", "--l", repr(l), "--shape-time", repr(shape_time))

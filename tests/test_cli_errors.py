@@ -1,5 +1,5 @@
-"""The CLI turns every bad input into one line on stderr and a non-zero exit status, no traceback
-(issue #7): usage errors exit 2, errors of the computation exit 1."""
+"""The CLI turns every bad input into one line on stderr and a non-zero exit status, no traceback:
+usage errors exit 2, errors of the computation exit 1."""
 
 import json
 

@@ -1,7 +1,7 @@
 """The realistic dives of sec:513XD: tab:513XD, fig:E5slow, fig:E7slow, fig:areas, and dives beyond the paper.
 
 Tolerances against printed values: the paper used unrounded segment data, ours are Appendix A's;
-NOTES.md measures the difference at about 0.1 %. Printed entries are compared to 2e-3 relative
+docs/conventions.md measures the difference at about 0.1 %. Printed entries are compared to 2e-3 relative
 plus half a unit of their last printed digit; each test names its table or figure.
 """
 
@@ -42,7 +42,7 @@ def test_tab_513xd_columns(dive):
         if math.isinf(T[k]):
             assert math.isinf(r["period"])
         elif k % 2 == 1:
-            # A move's T_i = tau_i / n_i (NOTES.md): n_i depends on where the move starts, i.e. on
+            # A move's T_i = tau_i / n_i (docs/conventions.md): n_i depends on where the move starts, i.e. on
             # tau_3 at a flat maximum (fig:E5slow), and the printed T_i look computed from n_i
             # rounded to 2 decimals (1.042 = 0.25 / 0.24): 1 %.
             assert abs(r["period"] / T[k] - 1) < 1e-2, (k, r["period"])
@@ -59,7 +59,7 @@ def test_tab_513xd_columns(dive):
 
 def test_tab_513xd_sums(dive):
     s = dive.summary
-    # tab:513XD sums: time 1.800 (printed 0.180, NOTES.md erratum), A/l^2 15.14, phase 24.56, 1.50, 5.00.
+    # tab:513XD sums: time 1.800 (printed 0.180, docs/conventions.md erratum), A/l^2 15.14, phase 24.56, 1.50, 5.00.
     assert close(s.duration, 1.800, 3)
     assert close(s.area / L**2, 15.14, 2)
     assert close(s.dynamic_phase, 24.56, 2)
@@ -136,7 +136,7 @@ def test_other_dives_pass_their_checks(m, n, l, shape_time):
 
 
 def test_scaling_law():
-    # NOTES.md: the same l * tau_shape gives the same dive in scaled time.
+    # docs/conventions.md: the same l * tau_shape gives the same dive in scaled time.
     a = divecore.build_dive(1.5, 5, 100.0, 0.25)
     b = divecore.build_dive(1.5, 5, 200.0, 0.125)
     for x, y in zip(a.summaries, b.summaries):

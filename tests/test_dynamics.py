@@ -90,7 +90,7 @@ def test_summary_columns_are_consistent():
 
 
 def test_scaling_law():
-    # NOTES.md: the same l * tau_shape gives the same dive in scaled time.
+    # docs/conventions.md: the same l * tau_shape gives the same dive in scaled time.
     a = divecore.run(paper_513xd(0.25, 1.0), l=100.0, rtol=1e-12, atol=1e-12)
     b = divecore.run(paper_513xd(0.125, 0.5), l=200.0, rtol=1e-12, atol=1e-12)
     for x, y in zip(a.stages, b.stages):

@@ -1,4 +1,4 @@
-"""The figures of issue #6: each renders headless to a non-uniform image, and its curves are the
+"""The figures: each renders headless to a non-uniform image, and its curves are the
 computation they show (the data are read back from the drawn lines)."""
 
 import io
@@ -88,7 +88,7 @@ def test_E5tk_data():
     hu, hl = ax.lines[0].get_xydata(), ax.lines[1].get_xydata()
     np.testing.assert_allclose(hu[:, 1], kick_model.kick_timing_curve(hu[:, 0], "HU", L), rtol=1e-13)
     np.testing.assert_allclose(hl[:, 1], kick_model.kick_timing_curve(hl[:, 0], "HL", L), rtol=1e-13)
-    # Paper: max E_5 = 0.0885 l^2 at T_3 / 2; tolerance 2e-3 for its unrounded segment data (NOTES.md).
+    # Paper: max E_5 = 0.0885 l^2 at T_3 / 2; tolerance 2e-3 for its unrounded segment data (docs/conventions.md).
     assert hu[:, 1].max() / L**2 == pytest.approx(0.0885, rel=2e-3)
     tmax, emax = kick_model.kick_timing_maximum("HU", L)
     assert hu[:, 1].max() == pytest.approx(emax, rel=1e-14)
@@ -129,7 +129,7 @@ def test_E7slow_marks_the_minimum(dive):
     assert set(ax.lines[1].get_xdata()) == {x}
     assert y == pytest.approx(curve[:, 1].min(), rel=1e-8)
     assert curve[np.argmin(curve[:, 1]), 0] == x
-    # the tangency E_7(tau_5) = E_3 at the minimum (NOTES.md)
+    # the tangency E_7(tau_5) = E_3 at the minimum (docs/conventions.md)
     assert y == pytest.approx(dive.energy3, rel=1e-6)
     assert ax.lines[3].get_ydata()[0] == dive.energy3
 
@@ -161,7 +161,7 @@ def test_Lsphereall_mercator_and_area(dive):
     # the dive starts and ends in pure somersault, (0, l, 0): longitude pi/2, and winds n times
     assert lon[0] == pytest.approx(math.pi / 2) and lat[0] == pytest.approx(0.0, abs=1e-12)
     assert (lon[-1] - lon[0]) / (2 * math.pi) == pytest.approx(dive.twists, abs=1e-6)
-    # the shaded area is the dive's A = -l int L_z dlon (NOTES.md) -- the sign convention: A > 0 here
+    # the shaded area is the dive's A = -l int L_z dlon (docs/conventions.md) -- the sign convention: A > 0 here
     A = -np.trapezoid(dive.l**2 * np.sin(lat), lon) if hasattr(np, "trapezoid") else \
         -np.trapz(dive.l**2 * np.sin(lat), lon)
     assert abs(A) == pytest.approx(dive.total_area, rel=1e-4)

@@ -269,7 +269,7 @@ def test_513XD_from_code_is_the_nine_stage_dive():
     d = dive_from_code(" 513xd ")
     assert d.name == "513XD" and d.mechanism == "nine-stage"
     assert [s.code for s in d.summaries] == ["UU", "LU", "DU", "HL", "UD", "LH", "DU", "HU", "UU"]
-    assert d.whole_periods5 == 2  # NOTES.md: k + 3 twists with k = 2
+    assert d.whole_periods5 == 2  # docs/conventions.md: k + 3 twists with k = 2
     assert_valid_dive(d, 1.5, 5)
 
 

@@ -1,4 +1,4 @@
-"""Fuzzing the public Python API (issue #7): random types and values into every public function,
+"""Fuzzing the public Python API: random types and values into every public function,
 more than 10^4 calls in all. Each call must return (with no NaN in what it returns) or raise
 ValueError, TypeError, divecore.IntegrationError or OSError; anything else, a crash or a hang
 fails. A watchdog ends the process if one call runs past WATCHDOG seconds (a hang, not a speed

@@ -1,4 +1,4 @@
-"""Wrong types are a TypeError naming what was expected (issue #7), not a NaN or numpy's parse."""
+"""Wrong types are a TypeError naming what was expected, not a NaN or numpy's parse."""
 
 import numpy as np
 import pytest

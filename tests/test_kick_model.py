@@ -1,7 +1,7 @@
 """The kick model of sec:fastkick and sec:som2twi: tab:5stage, tab:9stage, fig:E5tk, tab:som2twi.
 
 Tolerances. PAPER = 2e-3 relative for the paper's printed numbers: the paper computed from unrounded
-segment data, we from the printed Appendix A values, and NOTES.md measures the difference at about
+segment data, we from the printed Appendix A values, and docs/conventions.md measures the difference at about
 0.1 % (T_3 = 33.936/l against the printed 33.961/l). Internal consistency (the kick sequence run
 through `divecore.run` against the timing formulas, symmetries, closed forms against the orbits,
 scaling in l) is tight: 1e-9 or better, each with its reason.
@@ -23,7 +23,7 @@ except ImportError:  # a non-editable dev install that predates this module: rea
     from divecore import kick_model as km
 
 PI = math.pi
-PAPER = 2e-3  # NOTES.md: ~0.1 % between the printed values and the Appendix A segment data
+PAPER = 2e-3  # docs/conventions.md: ~0.1 % between the printed values and the Appendix A segment data
 L = 100.0
 
 
@@ -269,7 +269,7 @@ def test_som2twi_entries(s2t):
 
 def test_som2twi_closed_forms(s2t, body):
     # Tight: the initial conditions of tab:som2twi in closed form against the orbits, and E_t, T_t
-    # with I_s,z (the NOTES.md erratum).
+    # with I_s,z (the docs/conventions.md erratum).
     rows = {r["stage"]: r for r in s2t}
     X, Y = -body.tilt("LU"), body.tilt("HL")
     p, _ = body.principal(0, PI)
@@ -326,7 +326,7 @@ def test_som2twi_run_reaches_pure_twist():
 
 
 def test_scaling_in_l():
-    # NOTES.md: times scale as 1/l, energies as l^2 (tight: the kick model has no other time scale).
+    # docs/conventions.md: times scale as 1/l, energies as l^2 (tight: the kick model has no other time scale).
     for build in (lambda l: km.five_stage(1.5, 4, l), lambda l: km.nine_stage(2.5, 9, l), km.som2twi):
         a, b = build(100.0), build(37.5)
         for ra, rb in zip(a, b):

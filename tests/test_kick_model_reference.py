@@ -33,7 +33,6 @@ import make_kick_model_reference as reference  # noqa: E402
 
 RELATIVE = 1e-12
 ARGMAX = 1e-7
-RENAMED = {"per the NOTES.md erratum": "per the README's Conventions and errata"}
 BODIES = {"frohlich": divecore.Body.frohlich, "frohlich_from_parts": divecore.frohlich_from_parts}
 
 
@@ -66,8 +65,6 @@ def compare(new, old, path, worst):
         worst[quantity] = max(worst.get(quantity, 0.0), difference)
         assert difference <= (ARGMAX if quantity.endswith("argmax") else RELATIVE), f"{path}: {new!r} vs {old!r}"
     elif isinstance(old, str):
-        for before, after in RENAMED.items():
-            old = old.replace(before, after)
         assert new == old, f"{path}: {new!r} vs {old!r}"
     else:
         assert new == old, f"{path}: {new!r} vs {old!r}"

@@ -1,7 +1,7 @@
 """Numbers of tab:5stage that follow from the body model and the rigid solution alone.
 
 Tolerances: the paper computed from unrounded segment data, ours are the printed Appendix A values;
-NOTES.md measures the difference at about 0.1 % (T3 = 33.936/l against 33.961/l). Printed values
+docs/conventions.md measures the difference at about 0.1 % (T3 = 33.936/l against 33.961/l). Printed values
 are therefore compared to 2e-3 relative, and each test names the table entry it reproduces.
 """
 
@@ -12,7 +12,7 @@ import pytest
 import divecore
 
 PI = math.pi
-PAPER = 2e-3  # NOTES.md: ~0.1 % between the printed values and the Appendix A segment data
+PAPER = 2e-3  # docs/conventions.md: ~0.1 % between the printed values and the Appendix A segment data
 
 
 @pytest.fixture(scope="module")

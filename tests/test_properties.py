@@ -1,4 +1,4 @@
-"""Property tests (issue #7): random points, bodies and stage sequences, bounded in time."""
+"""Property tests: random points, bodies and stage sequences, bounded in time."""
 
 import math
 
@@ -25,7 +25,7 @@ parameters = st.one_of(
 def test_jacobi_functions_against_mpmath_and_identities(m, u):
     sn, cn, dn, ph = divecore.ellipj(u, m)
     mpmath.mp.dps = 30
-    # Absolute 1e-14 (issue #2), scaled by the conditioning |u| eps of the argument itself.
+    # Absolute 1e-14, scaled by the conditioning |u| eps of the argument itself.
     tolerance = 1e-14 + 4e-16 * abs(u)
     assert abs(sn - float(mpmath.ellipfun("sn", u, m=m))) < tolerance
     assert abs(cn - float(mpmath.ellipfun("cn", u, m=m))) < tolerance

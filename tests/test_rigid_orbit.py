@@ -133,7 +133,7 @@ def test_period_and_solid_angle_broadcast(body):
     T = divecore.period(J, energies, l)
     S = divecore.solid_angle(J, energies, l)
     assert T.shape == S.shape == (3, 4)
-    # Scaling (NOTES.md): with E ~ l^2 the period scales as 1/l and S is unchanged.
+    # Scaling (docs/conventions.md): with E ~ l^2 the period scales as 1/l and S is unchanged.
     np.testing.assert_allclose(T[0] * 50, T[2] * 200, rtol=1e-13)
     np.testing.assert_allclose(S[0], S[2], rtol=1e-13)
     with pytest.raises(ValueError, match="energy"):

@@ -1,4 +1,4 @@
-"""Scans (issue #5): results against the adaptive path, independent of threads, grids, interrupts, pickling."""
+"""Scans: results against the adaptive path, independent of threads, grids, interrupts, pickling."""
 
 import pickle
 
@@ -38,7 +38,7 @@ def test_results_do_not_depend_on_threads():
 
 
 def test_kick_model_scan_is_fig_e5tk():
-    # fig:E5tk: the HU kick's E_5(tau_3) peaks at T_3 / 2 with 0.0885 l^2 (2e-3: NOTES.md).
+    # fig:E5tk: the HU kick's E_5(tau_3) peaks at T_3 / 2 with 0.0885 l^2 (2e-3: docs/conventions.md).
     T3 = divecore.RigidOrbit(divecore.Body.frohlich().inertia(0, np.pi),
                              divecore.rotation_x(-0.14690) @ [0, L, 0]).period
     taus = np.linspace(0, T3, 401)
@@ -69,7 +69,7 @@ def test_general_scan_with_summaries_and_a_grid():
 def test_l_and_shape_time_axes_obey_the_scaling_law():
     stages = [Stage.move("LU", 0.25), Stage.rest("DU", 0.1), Stage.move("HL", 0.25)]
     by_l = divecore.scan(stages, ("l", [100.0, 200.0]))
-    # NOTES.md: energies scale as l^2 at fixed l * tau_shape; at fixed tau_shape they do not.
+    # docs/conventions.md: energies scale as l^2 at fixed l * tau_shape; at fixed tau_shape they do not.
     both = divecore.scan([Stage.move("LU", 0.125), Stage.rest("DU", 0.05), Stage.move("HL", 0.125)], ("l", [200.0]))
     assert both.energy[0] / 200**2 == pytest.approx(by_l.energy[0] / 100**2, rel=1e-8)
     shapes = divecore.scan(stages, ("shape_time", [0.25, 0.125]))

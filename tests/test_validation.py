@@ -1,4 +1,4 @@
-"""Every error class of issue #7, through the public Python API: a ValueError (TypeError for wrong
+"""Every error class of the README's Errors table, through the public Python API: a ValueError (TypeError for wrong
 types) whose message names the argument, its value and the valid range; never a NaN, never a crash.
 The README's table of error classes lists the same cases."""
 
@@ -186,7 +186,7 @@ def test_bad_input_is_named(kind, call, error, fragments):
 
 
 def test_every_error_class_is_covered():
-    # The error classes of issue #7's list, each with at least one case above.
+    # The error classes of the README's Errors table, each with at least one case above.
     assert {c[0] for c in CASES} >= {"nan", "m", "n", "energy", "time", "shape", "inertia", "code", "broadcast",
                                      "tolerance", "scan", "type"}
 

@@ -78,7 +78,7 @@ int main() {
   CHECK_CLOSE(body.mass(), 75.639, 1e-12);
 
   // I_s at UU: the printed diag(21.3188, 20.6091, 0.9956); the segment data give I_s,z = 0.9948
-  // (NOTES.md erratum: the paper used unrounded segment data), so x, y to the printed 4 decimals.
+  // (docs/conventions.md erratum: the paper used unrounded segment data), so x, y to the printed 4 decimals.
   const Matrix3d layout = body.inertia(shape({pi, pi}));
   // The segment data have 3 to 4 significant digits: x and y agree to 1e-5 relative.
   CHECK(std::abs(layout(0, 0) / 21.3188 - 1) < 1e-5);
@@ -86,7 +86,7 @@ int main() {
   CHECK_CLOSE(layout(2, 2), 0.9948, 1e-4);
   CHECK(std::abs(layout(1, 2)) < 1e-12 && std::abs(layout(0, 1)) < 1e-14);
 
-  // J_t at DU and UD: the printed diag(18.3745, 17.6925, 0.9679); ours J_t,z = 0.9671 (NOTES.md).
+  // J_t at DU and UD: the printed diag(18.3745, 17.6925, 0.9679); ours J_t,z = 0.9671 (docs/conventions.md).
   for (const Shape& s : {shape({0, pi}), shape({pi, 0})}) {
     const divecore::PrincipalAxes j = divecore::principal_axes(body.inertia(s));
     CHECK(j.about_x);
@@ -102,7 +102,7 @@ int main() {
 
   // app:components: a_0..a_7 derived from the segment data equal the printed, 3-decimal values
   // (half a unit of the last digit), except a_6 = 1.74744 against 1.748: a_6 - 2 a_4 = I_s,z, the
-  // entry NOTES.md lists as computed from unrounded data (0.9948 against 0.9956).
+  // entry docs/conventions.md lists as computed from unrounded data (0.9948 against 0.9956).
   const divecore::AbductionModel model(body);
   const double printed[8] = {18.298, 0.774, 0.340, 0.038, 0.376, 16.836, 1.748, 0.758};
   for (int k = 0; k < 8; ++k) {

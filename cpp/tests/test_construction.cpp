@@ -11,8 +11,8 @@ int main() {
   CHECK(std::abs(dive.summary.somersaults - 1.5) < 1e-9);
   CHECK(std::abs(dive.summary.twists - 5) < 1e-6);
   CHECK(dive.return_error < 1e-7);
-  CHECK(dive.whole_periods5 == 2);  // NOTES.md: stage 5 lasts (k + 0.798) T_5 with k + 3 twists
-  // fig:E5slow: maximum 1801.23 (0.1 %, NOTES.md); tab:513XD total time 1.800 s.
+  CHECK(dive.whole_periods5 == 2);  // docs/conventions.md: stage 5 lasts (k + 0.798) T_5 with k + 3 twists
+  // fig:E5slow: maximum 1801.23 (0.1 %, docs/conventions.md); tab:513XD total time 1.800 s.
   CHECK(std::abs(dive.energy5 / 1801.23 - 1) < 2e-3);
   CHECK(std::abs(dive.summary.duration - 1.8) < 5e-3);
   // Symmetric timings.

@@ -133,7 +133,7 @@ int main() {
     }
   }
 
-  // The scaling law (NOTES.md): (l, tau_shape) and (2 l, tau_shape / 2) give the same dive in
+  // The scaling law (docs/conventions.md): (l, tau_shape) and (2 l, tau_shape / 2) give the same dive in
   // scaled time: times x l, energies / l^2 and areas / l^2 agree.
   {
     const divecore::SequenceSummary a = divecore::run_sequence(body, nine_stages(0.25, 1.0), somersault, identity, tight);

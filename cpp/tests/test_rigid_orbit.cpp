@@ -98,7 +98,7 @@ int main() {
   CHECK(stage3.region() == divecore::Region::twisting);
   CHECK(stage3.sign() == 1);
   CHECK_CLOSE(stage3.phase_shift(), stage3.period() / 4, 1e-9);  // eq:L3orbit
-  // tab:5stage: T3 = 33.9610 / l printed; ours 33.936 / l (NOTES.md: 0.1 % from the rounded segment data).
+  // tab:5stage: T3 = 33.9610 / l printed; ours 33.936 / l (docs/conventions.md: 0.1 % from the rounded segment data).
   CHECK(std::abs(stage3.period() * l / 33.9610 - 1) < 2e-3);
   CHECK(std::abs(stage3.energy() / (l * l) / 0.0452 - 1) < 2e-3);  // E3 = 0.0452 l^2
   check_orbit(jt_frame, l3, "stage 3");

@@ -69,7 +69,7 @@ def run(
 
     orientation: the start quaternion (q0, q1, q2, q3); default the one with R(q) L0 = |L0| e_y and
     no somersault (the identity for L0 = (0, l, 0)). Each stage's summary has tab:513XD's columns:
-    energy E_i (eq:averageE as corrected in NOTES.md), period, duration, area A_i, dynamic phase
+    energy E_i (eq:averageE as corrected in docs/conventions.md), period, duration, area A_i, dynamic phase
     2 E_i tau_i / l, somersaults m_i and twists n_i; the totals follow. exact_rigid evaluates rest
     stages from the exact solution instead of integrating them.
     """

@@ -1,4 +1,4 @@
-"""Scans of kick timing and more: a stage sequence over arrays or grids of stage times, l or tau_shape (issue #5).
+"""Scans of kick timing and more: a stage sequence over arrays or grids of stage times, l or tau_shape.
 
 The loops run in C++ on all cores with the GIL released; a long scan is cut into chunks, so that
 a progress callback can report and Ctrl-C stops cleanly between chunks, keeping what was done.

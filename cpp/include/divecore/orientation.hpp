@@ -54,7 +54,7 @@ inline Eigen::Vector4d quaternion_product(const Eigen::Vector4d& a, const Eigen:
 /// latitude of L about the body z axis: G(L) L = |L| e_y. An orientation R with R L = |L| e_y
 /// is R = R_y(phi) G(L) for one angle phi, the somersault about the spatial axis l. Along a motion,
 /// d phi / dt = Omega . L / l - (F(L) . dL/dt) / l^2: Cabrera's formula (eq:cab) in the gauge of the
-/// paper's area (NOTES.md). Precondition: L not on the body z axis.
+/// paper's area (docs/conventions.md). Precondition: L not on the body z axis.
 inline Eigen::Matrix3d somersault_gauge(const Eigen::Vector3d& L) {
   detail::require_finite_vector("somersault_gauge", "L", L);
   const double rho = std::hypot(L.x(), L.y());

@@ -13,7 +13,7 @@ namespace divecore {
 /// How a moving joint goes from its start to its end over the move's duration, as a function of
 /// the normalised time s = t / tau in [0, 1]: the fraction of the way done, and its s-derivative.
 enum class Profile {
-  cubic,    ///< 3 s^2 - 2 s^3: zero end velocities (the paper's realistic move, NOTES.md)
+  cubic,    ///< 3 s^2 - 2 s^3: zero end velocities (the paper's realistic move, docs/conventions.md)
   quintic,  ///< 10 s^3 - 15 s^4 + 6 s^5: zero end velocities and accelerations
   linear,   ///< s: constant velocity (velocity jumps at the ends)
 };

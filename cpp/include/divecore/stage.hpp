@@ -96,7 +96,7 @@ class Stage {
 };
 
 /// The state integrated through a stage: L (body frame), the running integrals of Omega . L
-/// (eq:cab), of F(L) . dL/dt (the area, NOTES.md) and of the longitude of L about the body z axis
+/// (eq:cab), of F(L) . dL/dt (the area, docs/conventions.md) and of the longitude of L about the body z axis
 /// (the twist winding), and the orientation quaternion q = (q0, q1, q2, q3) of app:eoo.
 using MotionState = Eigen::Matrix<double, 10, 1>;
 
@@ -114,11 +114,11 @@ struct StageSummary {
   Eigen::Vector4d start_orientation = Eigen::Vector4d::UnitX();  ///< q at the start
   Eigen::Vector4d end_orientation = Eigen::Vector4d::UnitX();    ///< q at the end
   double start_energy = 0, end_energy = 0;              ///< L . I^-1 L / 2 at the ends
-  /// E_i = (1 / (2 tau_i)) int Omega . L dt (eq:averageE as corrected in NOTES.md); the exact energy
+  /// E_i = (1 / (2 tau_i)) int Omega . L dt (eq:averageE as corrected in docs/conventions.md); the exact energy
   /// of a rest; for a kick (tau = 0) the energy after it.
   double energy = 0;
   double dynamic_phase = 0;  ///< (1/l) int Omega . L dt = 2 E_i tau_i / l (for a kick: -L_x Theta / l)
-  double area = 0;           ///< A_i = int F(L) . dL/dt dt (NOTES.md), in kg^2 m^4 / s^2
+  double area = 0;           ///< A_i = int F(L) . dL/dt dt (docs/conventions.md), in kg^2 m^4 / s^2
   double somersaults = 0;    ///< m_i = (dynamic_phase - A_i / l^2) / (2 pi)
   double twists = 0;         ///< n_i: the winding of L about the body z axis / (2 pi)
   double period = 0;         ///< rest: T of eq:T (infinite off the twisting cycle); else tau_i / |n_i| (tab:513XD)
