@@ -56,3 +56,22 @@ def test_the_documents_named_are_in_the_repository():
     assert "docs/conventions.md" in named
     missing = sorted(n for n in named if not (ROOT / n).exists())
     assert not missing, missing
+
+
+def test_the_files_the_conventions_name_exist():
+    """docs/conventions.md's map of the code names files that are there (C++ headers and Python
+    modules by their bare names, sub-packages with a slash)."""
+    text = (ROOT / "docs" / "conventions.md").read_text(encoding="utf-8")
+    table = text[text.index("## Where the code states it"):]
+    headers = set(re.findall(r"`([\w]+\.hpp)`", table))
+    modules = {m for m in re.findall(r"`([\w/]+\.py)`", table) if not m.startswith("tests/")}
+    folders = set(re.findall(r"`(\w+)/`", table))
+    include = ROOT / "cpp" / "include" / "divecore"
+    package = ROOT / "python" / "divecore"
+    assert headers and modules and folders
+    assert sorted(h for h in headers if not (include / h).is_file()) == []
+    python_files = {p.name for p in package.rglob("*.py")} | {p.relative_to(package).as_posix() for p in package.rglob("*.py")}
+    assert sorted(m for m in modules if m not in python_files) == []
+    assert sorted(f for f in folders if not (package / f).is_dir()) == []
+    # and every header of the library is on the map
+    assert sorted(h.name for h in include.glob("*.hpp") if h.name not in headers and h.name != "divecore.hpp") == []
