@@ -2,13 +2,16 @@
 # where CMake does not look. Put every cmeel.prefix folder on the sys.path of the Python that runs
 # the build on CMAKE_PREFIX_PATH. In an isolated pip build that Python sees the build environment
 # (where the build requirement cmeel-eigen lives) on its sys.path, unlike sysconfig's purelib.
-set(_divecore_python "")
+# Without Python_EXECUTABLE it is the first python3 on PATH (an active virtual environment's). The
+# search result is a cache variable of its own: find_program skips the search when its variable is
+# already set, even to "".
 if(DEFINED Python_EXECUTABLE)
   set(_divecore_python "${Python_EXECUTABLE}")
 elseif(DEFINED Python3_EXECUTABLE)
   set(_divecore_python "${Python3_EXECUTABLE}")
 else()
-  find_program(_divecore_python NAMES python3 python)
+  find_program(DIVECORE_EIGEN_PYTHON NAMES python3 python DOC "The Python whose cmeel.prefix folders may hold Eigen")
+  set(_divecore_python "${DIVECORE_EIGEN_PYTHON}")
 endif()
 if(_divecore_python)
   execute_process(
