@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -11,6 +10,7 @@ import numpy as np
 from . import _checks
 from ._core import Body
 from .body import resolve_body
+from .body.geometry import rest_shape
 
 __all__ = ["ModelSummary", "model_summary"]
 
@@ -55,8 +55,8 @@ class ModelSummary:
 def model_summary(body: Body | None = None) -> ModelSummary:
     """The model's I_s, J_t, p(DU), X = -Theta(LU), Y = Theta(HL) and a_0..a_7 (default: Frohlich's athlete)."""
     body = resolve_body(body)
-    layout = np.diag(body.inertia(math.pi, math.pi))
-    p, twist = body.principal(0.0, math.pi)
+    layout = np.diag(body.inertia(*rest_shape("UU")))
+    p, twist = body.principal(*rest_shape("DU"))
     return ModelSummary(
         mass=body.mass,
         layout_inertia=tuple(float(x) for x in layout),

@@ -17,6 +17,7 @@ import numpy as np
 from . import _checks, _core
 from ._core import Body, Stage
 from .body import resolve_body
+from .body.geometry import shape_code
 from .dynamics import _stages
 
 __all__ = ["ScanResult", "scan", "scan_e5"]
@@ -202,9 +203,8 @@ def scan_e5(
     else:
         start = _core.rotation_x(body.tilt("LU")) @ np.array([0.0, l, 0.0])
         second = Stage.kick(kick)
-    end_shape = tuple(second.end_shape)
-    rest = "DU" if end_shape != (0.0, math.pi) else "UD"
-    stages = [Stage.rest(rest, 0.0), second]
+    rest = shape_code(second.start_shape)  # the shape the kick starts from (DU for HL and HU)
+    stages = [Stage.rest(rest, 0.0) if rest else Stage.rest_at(list(second.start_shape), 0.0), second]
     result = scan(stages, ("duration", 0, tau3.ravel()), L0=start, body=body, threads=threads, rtol=rtol, atol=atol,
                   integrals=False, chunk=chunk, progress=progress)
     result.energy = result.energy.reshape(tau3.shape)
