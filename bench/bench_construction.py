@@ -32,7 +32,7 @@ from scipy.optimize import minimize_scalar
 from scipy.special import ellipk
 
 import divecore
-from bench_scan import A, ATOL, DU, HL, LU, RTOL, UD, closed_energy, closed_omega, closed_rhs
+from bench_scan import ATOL, DU, HL, LU, RTOL, UD, A, closed_energy, closed_omega, closed_rhs
 
 PI = math.pi
 LH = (PI, 0.0, 0.0, PI)  # UD -> DU: left lowered, right raised

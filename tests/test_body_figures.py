@@ -9,10 +9,10 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-import divecore  # noqa: E402
-from divecore import plots  # noqa: E402
-from divecore.body import geometry  # noqa: E402
-from divecore.plots import body as body_plots  # noqa: E402
+import divecore
+from divecore import plots
+from divecore.body import geometry
+from divecore.plots import body as body_plots
 
 PI = math.pi
 SHAPES = {"UU": (PI, PI), "DU": (0.0, PI), "UD": (PI, 0.0), "DD": (0.0, 0.0)}
@@ -111,7 +111,7 @@ def test_front_view_ellipses_are_at_the_centres(figs, body):
 def test_semi_axes_reproduce_the_moments(body):
     for s in body.segments:
         a = geometry.semi_axes(s)
-        I = s.mass / 5.0 * np.array([a[1] ** 2 + a[2] ** 2, a[0] ** 2 + a[2] ** 2, a[0] ** 2 + a[1] ** 2])  # noqa: E741
+        I = s.mass / 5.0 * np.array([a[1] ** 2 + a[2] ** 2, a[0] ** 2 + a[2] ** 2, a[0] ** 2 + a[1] ** 2])
         np.testing.assert_allclose(I, np.diag(s.inertia), rtol=1e-12)
 
 
@@ -140,7 +140,7 @@ def test_equilibria_axes(figs, body):
     assert data["moments"][0] > data["moments"][1] > data["moments"][2]
     # another shape: the axes are the eigenvectors of I
     d = body_plots.equilibria("DU").divecore_data
-    I = body.inertia(0.0, PI)  # noqa: E741
+    I = body.inertia(0.0, PI)
     for e, Jk in zip(d["axes"], d["moments"]):
         np.testing.assert_allclose(I @ e, Jk * e, atol=1e-12)
 

@@ -43,7 +43,7 @@ def call(*argv):
     return status, out.getvalue(), err.getvalue()
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def ok(*argv):
     """stdout of a successful call (cached: each dive takes a construction)."""
     status, out, err = call(*argv)

@@ -4,8 +4,8 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from divecore import plots  # noqa: E402
-from divecore.cli import main  # noqa: E402
+from divecore import plots
+from divecore.cli import main
 
 
 def test_list(capsys):

@@ -10,12 +10,12 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-import divecore  # noqa: E402
-from divecore import kick_model, plots  # noqa: E402
-from divecore.plots import dive as dive_figures  # noqa: E402
-from divecore.plots import kicks as kick_figures  # noqa: E402
-from divecore.plots import rigid as rigid_figures  # noqa: E402
-from divecore.plots import sphere  # noqa: E402
+import divecore
+from divecore import kick_model, plots
+from divecore.plots import dive as dive_figures
+from divecore.plots import kicks as kick_figures
+from divecore.plots import rigid as rigid_figures
+from divecore.plots import sphere
 
 L = 100.0
 
@@ -180,7 +180,7 @@ def test_areas_bars(dive):
 
 def test_sphereY_separatrices_and_orbits():
     body = divecore.Body.frohlich()
-    I = body.inertia(math.pi, math.pi)  # noqa: E741
+    I = body.inertia(math.pi, math.pi)
     _, J = body.principal(math.pi, math.pi)
     ax = rigid_figures.sphereY(l=L, twisting=2, wobbling=2, samples=200).axes[0]
     Iinv = np.linalg.inv(I)

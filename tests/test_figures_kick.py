@@ -7,12 +7,9 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-import divecore  # noqa: E402
-from divecore import kick_model, plots  # noqa: E402
-from divecore.plots import dive as dive_figures  # noqa: E402
-from divecore.plots import kicks as kick_figures  # noqa: E402
-from divecore.plots import rigid as rigid_figures  # noqa: E402
-from divecore.plots import sphere  # noqa: E402
+import divecore
+from divecore import kick_model
+from divecore.plots import kicks as kick_figures
 
 L = 100.0
 

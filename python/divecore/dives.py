@@ -45,7 +45,7 @@ class DiveResult:
     # The request.
     somersaults = property(lambda self: self._dive.somersaults, doc="m, the somersaults asked for")
     twists = property(lambda self: self._dive.twists, doc="n, the twists asked for")
-    l = property(lambda self: self._dive.l, doc="angular momentum l, kg m^2/s")  # noqa: E741
+    l = property(lambda self: self._dive.l, doc="angular momentum l, kg m^2/s")
     shape_time = property(lambda self: self._dive.shape_time, doc="tau_shape of every move, s")
     mechanism = property(lambda self: self._dive.mechanism,
                          doc="what was built: 'nine-stage' (fig:9stage) or 'five-stage' (fig:5stage)")
@@ -204,7 +204,7 @@ class DiveResult:
 def build_dive(
     somersaults: float = 1.5,
     twists: int = 5,
-    l: float = 100.0,  # noqa: E741
+    l: float = 100.0,
     shape_time: float = 0.25,
     *,
     body: Body | None = None,
@@ -242,7 +242,6 @@ def kick_timing_energies(L0, rest: str, taus, move: str, shape_time: float = 0.2
     over `shape_time` seconds: E_5(tau_3) of fig:E5slow is kick_timing_energies(L3_0, "DU", taus, "HL");
     E_7(tau_5) of fig:E7slow is kick_timing_energies(L5_0, "UD", taus, "LH"). Returns an array shaped
     like `taus`."""
-    import numpy as np
 
     body = resolve_body(body)
     taus = _checks.array("taus", taus)

@@ -80,7 +80,7 @@ def scan(
     second=None,
     *,
     L0=None,
-    l: float = 100.0,  # noqa: E741
+    l: float = 100.0,
     body: Body | None = None,
     threads: int | None = None,
     rtol: float = 1e-10,
@@ -179,7 +179,7 @@ def scan_e5(
     *,
     realistic: bool = True,
     kick: str = "HL",
-    l: float = 100.0,  # noqa: E741
+    l: float = 100.0,
     shape_time: float = 0.25,
     body: Body | None = None,
     threads: int | None = None,

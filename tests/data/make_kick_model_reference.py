@@ -12,8 +12,9 @@ Floats are written by json (repr: full precision); infinities become null, as in
 
 import json
 
-import divecore
 import numpy as np
+
+import divecore
 from divecore import kick_model as km
 
 FIVE = [(1.5, 5, 100.0), (2.5, 3, 100.0), (1.0, 1, 100.0), (3.5, 3, 100.0), (1.5, 4, 37.5)]

@@ -8,7 +8,8 @@ of a .json / .toml body file. The table's descriptions are the CLI's ``--body`` 
 from __future__ import annotations
 
 import os
-from typing import Any, Callable, Mapping, NamedTuple, Optional
+from collections.abc import Mapping
+from typing import Any, Callable, NamedTuple, Optional
 
 from .._core import Body
 from .files import body_from_dict, load_body

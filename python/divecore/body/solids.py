@@ -26,7 +26,8 @@ from __future__ import annotations
 
 import abc
 import math
-from typing import Any, Iterable, Sequence, Union
+from collections.abc import Iterable, Sequence
+from typing import Any, Union
 
 import numpy as np
 

@@ -118,7 +118,7 @@ def _default_pose(human):
     with warnings.catch_warnings():
         for cat in (DeprecationWarning, PendingDeprecationWarning, FutureWarning):
             warnings.simplefilter("ignore", cat)
-        h.set_CFG_dict({k: 0.0 for k in human.CFG})
+        h.set_CFG_dict(dict.fromkeys(human.CFG, 0.0))
     return h
 
 

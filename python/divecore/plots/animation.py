@@ -143,7 +143,7 @@ def _total_time(source) -> float:
     return float(sum(s.duration for s in source))
 
 
-def _motion(source, times: np.ndarray, body: Body | None, l: float | None) -> _Motion:  # noqa: E741
+def _motion(source, times: np.ndarray, body: Body | None, l: float | None) -> _Motion:
     """The state at the frame times of a DiveResult, a sequence of Stage or a Trajectory; the running
     counts are the trajectory's own integrals (Cabrera's somersault and the winding of L)."""
     from ..dynamics import trajectory
@@ -152,7 +152,7 @@ def _motion(source, times: np.ndarray, body: Body | None, l: float | None) -> _M
         return _from_trajectory(source, times)
     name = getattr(source, "name", None) or ""
     if l is None:
-        l = float(getattr(source, "l", 100.0))  # noqa: E741
+        l = float(getattr(source, "l", 100.0))
     stages = list(source.stages if hasattr(source, "stages") else source)
     if not stages:
         raise ValueError("dive_or_stages has no stages")
@@ -296,7 +296,7 @@ class _Renderer:
 
 
 def frames(dive_or_stages, fps: float = 25, speed: float = 1.0, size=(480, 480), *,
-           body: Body | None = None, l: float | None = None) -> Iterator[Frame]:  # noqa: E741
+           body: Body | None = None, l: float | None = None) -> Iterator[Frame]:
     """The frames of the animation of `dive_or_stages` (a DiveResult, a sequence of Stage, or a
     Trajectory) as `Frame` (time, image, stage, code, somersaults, twists); see the module's
     docstring for what is drawn and when. `body` (default Frohlich's) must be the body the dive was
@@ -318,7 +318,7 @@ def frames(dive_or_stages, fps: float = 25, speed: float = 1.0, size=(480, 480),
 
 
 def animate(dive_or_stages, out, *, fps: float = 25, speed: float = 1.0, size=(480, 480),
-            body: Body | None = None, l: float | None = None) -> str:  # noqa: E741
+            body: Body | None = None, l: float | None = None) -> str:
     """Write the animation of `dive_or_stages` to `out` (.gif, .mp4 or .html, by suffix) and return
     its path. Real time for speed = 1; speed < 1 slows it down (the file lasts total_time / speed)."""
     suffix = _suffix(out)

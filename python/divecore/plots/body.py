@@ -28,8 +28,8 @@ import numpy as np
 
 from .. import _core
 from .._core import Body
-from ..body.geometry import move_shapes, pose
 from ..body import resolve_body
+from ..body.geometry import move_shapes, pose
 from ._common import add_3d, figure
 
 __all__ = ["KICKS", "equilibria", "fastkicks", "five_stage", "model", "nine_stage", "strip"]
@@ -206,7 +206,7 @@ def model(shape="DU", body: Body | None = None, frame_offset=(0.0, 0.75, -0.55),
 # fig:equilibria
 
 
-def equilibria(shape="UU", body: Body | None = None, l: float = 1.0, **_ignored):  # noqa: E741
+def equilibria(shape="UU", body: Body | None = None, l: float = 1.0, **_ignored):
     """fig:equilibria: the steady rotations about the principal axes of I(shape) (J_x > J_y > J_z):
     (a) cartwheel, L along the J_x axis; (b) somersault, J_y; (c) twist, J_z. For shape UU these are
     the body x, y, z axes (the paper's L = (l,0,0), (0,l,0), (0,0,l)); for other shapes they are

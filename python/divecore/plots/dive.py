@@ -19,11 +19,11 @@ __all__ = ["E5slow", "E7slow", "Lqfullcurve", "Lsphereall", "areas"]
 
 
 @functools.lru_cache(maxsize=16)
-def _cached_dive(somersaults: float, twists: int, l: float, shape_time: float):  # noqa: E741
+def _cached_dive(somersaults: float, twists: int, l: float, shape_time: float):
     return build_dive(somersaults, twists, l=l, shape_time=shape_time)
 
 
-def _dive(dive=None, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None):  # noqa: E741
+def _dive(dive=None, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None):
     if dive is not None:
         return dive
     if body is not None:
@@ -47,7 +47,7 @@ def _need_nine(dive, figure: str):
                          f"{dive.mechanism} mechanism")
 
 
-def E5slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,  # noqa: E741
+def E5slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,
            samples: int = 241, **_ignored):
     """fig:E5slow: realistic E_5(tau_3) over one period T_3 (DU rest from L_3(0), then the HL move).
 
@@ -76,7 +76,7 @@ def E5slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, bo
     return fig
 
 
-def E7slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,  # noqa: E741
+def E7slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,
            samples: int = 241, **_ignored):
     """fig:E7slow: realistic E_7(tau_5) over one period T_5 (UD rest from L_5(0), then the LH move).
 
@@ -105,7 +105,7 @@ def E7slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, bo
     ax.set_ylabel(r"energy of stage 7, $E_7$ (J)")
     top = ax.secondary_xaxis("top", functions=(lambda t: t / T5, lambda u: u * T5))
     top.set_xlabel(r"$\tau_5 / T_5$")
-    ax.set_title("fig:E7slow  " + _describe(dive) + f"\n" + rf"$\tau_5$ = ({dive.whole_periods5} + {frac / T5:.4f}) $T_5$",
+    ax.set_title("fig:E7slow  " + _describe(dive) + "\n" + rf"$\tau_5$ = ({dive.whole_periods5} + {frac / T5:.4f}) $T_5$",
                  fontsize=9)
     ax.legend(fontsize=8)
     return fig
@@ -121,7 +121,7 @@ def _stage_marks(ax, stages, bounds, labels=True):
             ax.text(mid, 1.01, f"{k + 1}\n{s.code}", transform=trans, ha="center", va="bottom", fontsize=6)
 
 
-def Lqfullcurve(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,  # noqa: E741
+def Lqfullcurve(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,
                 samples: int = 2000, **_ignored):
     """fig:Lqfullcurve: L(t) (body frame) and the orientation quaternion q(t) against time, with the
     stage boundaries dashed. Top axes lines [0..2] L_x, L_y, L_z; bottom axes lines [0..3] q_0..q_3,
@@ -155,7 +155,7 @@ def _dive_path(dive, samples, body):
     return path, bounds
 
 
-def Lsphereall(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,  # noqa: E741
+def Lsphereall(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,
                samples: int = 3000, **_ignored):
     """fig:Lsphereall: the dive's L(t) on the L-sphere (left, 3-D) and its Mercator projection (right):
     longitude atan2(L_y, L_x) with the mod 2 pi removed against latitude asin(L_z / l), the stage
@@ -195,7 +195,7 @@ def Lsphereall(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25
     return fig
 
 
-def areas(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,  # noqa: E741
+def areas(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,
           samples: int = 3000, **_ignored):
     """fig:areas: the stage areas A_i (kg^2 m^4/s^2, the integral of F(L) . dL; A_i / l^2 on the right
     axis) as bars labelled with their values (left), and the Mercator panels of the moving and twisting

@@ -9,8 +9,8 @@ import numpy as np
 
 from .. import _core, kick_model
 from .._core import Body, RigidOrbit
-from ..body.geometry import rest_shape
 from ..body import resolve_body
+from ..body.geometry import rest_shape
 from ..dynamics import run, trajectory
 from ._common import COLORS, MOMENTUM, add_3d, check_samples, figure
 from .sphere import mercator, mercator_axes, orbit_points, sphere
@@ -27,7 +27,7 @@ def _kick_model(l, body):
     return body, X, Y, ly
 
 
-def E5tk(l: float = 100.0, kicks=("HU", "HL"), samples: int = 801, periods: float = 1.0,  # noqa: E741
+def E5tk(l: float = 100.0, kicks=("HU", "HL"), samples: int = 801, periods: float = 1.0,
          body: Body | None = None, **_ignored):
     """fig:E5tk: E_5 against tau_3 in the kick model (LU kick, DU rest for tau_3, then the `kicks`).
 
@@ -78,7 +78,7 @@ def E5tk(l: float = 100.0, kicks=("HU", "HL"), samples: int = 801, periods: floa
     return fig
 
 
-def L3kick(l: float = 100.0, kick: str = "HU", body: Body | None = None, samples: int = 400,  # noqa: E741
+def L3kick(l: float = 100.0, kick: str = "HU", body: Body | None = None, samples: int = 400,
            **_ignored):
     """fig:L3kick: the orbit L_3(t) (black) and the family L_5(0; tau_3) = R_x(Theta) L_3(tau_3) of the
     `kick` (HU: Theta = X; blue dashed) on the L-sphere (left) and in the Mercator projection (right),
@@ -124,7 +124,7 @@ def _kick_path(stages, l, body, samples):
     return summary, rests, kicks
 
 
-def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,  # noqa: E741
+def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,
                   body: Body | None = None, samples: int = 2000, **_ignored):
     """fig:9stagekick: the 9-stage kick-model dive (tab:9stage) on the L-sphere and in the Mercator
     projection: LU takes the equilibrium l to the upper loop (DU), HL to the lower, faster loop (UD),
@@ -171,7 +171,7 @@ def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,  
     return fig
 
 
-def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, **_ignored):  # noqa: E741
+def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, **_ignored):
     """fig:twistorbit (sec:som2twi), projected on the L_x L_y plane: [0] the orbit L_7(t) (blue, DU),
     [1] the orbit L_R(t) (red, UD) through L_R = R_x(X) l_t, [2] the family L_9(0; tau_7) =
     R_x(Y) L_7(tau_7) (red dashed), [3] the HL kick L_7(tau_7) -> L_R, [4] the UH kick L_R -> l_t,
@@ -205,7 +205,7 @@ def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, *
     return fig
 
 
-def som2twi(l: float = 100.0, body: Body | None = None, samples: int = 2000, **_ignored):  # noqa: E741
+def som2twi(l: float = 100.0, body: Body | None = None, samples: int = 2000, **_ignored):
     """fig:som2twi: the pure somersault to pure twist sequence (tab:som2twi) on the L-sphere projected
     onto the L_x L_y plane. Lines: [0..] each stage with time (rests), then the kicks (dashed), then
     the start l and the end l_t."""

@@ -9,15 +9,15 @@ import numpy as np
 
 from .. import _core
 from .._core import Body
-from ..body.geometry import rest_shape
 from ..body import resolve_body
+from ..body.geometry import rest_shape
 from ._common import MOMENTUM, add_3d, check_samples, figure
 from .sphere import orbit_points, principal_separatrices, sphere
 
 __all__ = ["rigidorbit", "sphereY"]
 
 
-def sphereY(l: float = 100.0, shape: str = "UU", twisting: int = 3, wobbling: int = 3,  # noqa: E741
+def sphereY(l: float = 100.0, shape: str = "UU", twisting: int = 3, wobbling: int = 3,
             body: Body | None = None, samples: int = 400, **_ignored):
     """fig:sphereY: the L-sphere of a rigid shape with the four separatrices of 2E = l^2 / J_y from the
     poles (0, +-l, 0), and `twisting` twisting-somersault and `wobbling` wobbling-somersault orbits.
@@ -28,7 +28,7 @@ def sphereY(l: float = 100.0, shape: str = "UU", twisting: int = 3, wobbling: in
     samples = check_samples(samples)
     angles = rest_shape(shape)
     body = resolve_body(body)
-    I = np.asarray(body.inertia(*angles), dtype=float)  # noqa: E741
+    I = np.asarray(body.inertia(*angles), dtype=float)
     p, J = body.principal(*angles)
     Rp = _core.rotation_x(p)
     fig = figure(figsize=(6.8, 6.4))
@@ -53,7 +53,7 @@ def sphereY(l: float = 100.0, shape: str = "UU", twisting: int = 3, wobbling: in
     return fig
 
 
-def rigidorbit(l: float = 100.0, body: Body | None = None, samples: int = 400, **_ignored):  # noqa: E741
+def rigidorbit(l: float = 100.0, body: Body | None = None, samples: int = 400, **_ignored):
     """fig:rigidorbit: the orbit L_3(t) of the rigid DU shape through R_x(-X) l (eq:L30), a
     counterclockwise twisting somersault. Lines: [0] the orbit over one period, [1] its start L_3(0),
     [2] the pure somersault l."""

@@ -10,7 +10,7 @@ import numpy as np
 from .._core import RigidOrbit
 from ._common import MOMENTUM
 
-__all__ = ["trajectory_mercator", "mercator", "orbit_points", "principal_separatrices", "sphere", "mercator_axes", "shade_area"]
+__all__ = ["mercator", "mercator_axes", "orbit_points", "principal_separatrices", "shade_area", "sphere", "trajectory_mercator"]
 
 PI = math.pi
 
@@ -34,7 +34,7 @@ def trajectory_mercator(path) -> tuple[np.ndarray, np.ndarray]:
     return lon, lat
 
 
-def sphere(ax, l: float, title: str | None = None):  # noqa: E741
+def sphere(ax, l: float, title: str | None = None):
     """The L-sphere of radius l as a light wireframe with the axes (no Line2D: ax.lines stays data)."""
     u = np.linspace(0, 2 * PI, 37)
     v = np.linspace(0, PI, 19)
@@ -79,11 +79,11 @@ def orbit_points(I, L0, samples=400) -> tuple[np.ndarray, RigidOrbit]:
     return np.asarray(orbit(np.linspace(0.0, T, samples)), dtype=float), orbit
 
 
-def principal_separatrices(I, l: float, samples=401) -> list[np.ndarray]:  # noqa: E741
+def principal_separatrices(I, l: float, samples=401) -> list[np.ndarray]:
     """The four separatrix arcs of 2E = l^2 / J_y (eq:Lsol's limit): the sphere cuts the ellipsoid in
     the two great circles L_z = +-k L_x (principal frame), k^2 = (1/J_y - 1/J_x) / (1/J_z - 1/J_y),
     each cut by the poles (0, +-l, 0) into two arcs. Returned in the body frame."""
-    I = np.asarray(I, dtype=float)  # noqa: E741
+    I = np.asarray(I, dtype=float)
     w, V = np.linalg.eigh(I)
     order = np.argsort(w)[::-1]  # J_x > J_y > J_z
     J, V = w[order], V[:, order]
