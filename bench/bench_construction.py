@@ -80,7 +80,8 @@ def augmented_rhs(schedule, tau, l):
         wx, wy, wz = closed_omega(x, yy, z, *shape)
         dx, dy, dz = yy * wz - z * wy, z * wx - x * wz, x * wy - yy * wx
         rho2 = x * x + yy * yy
-        return [dx, dy, dz, (wx * x + wy * yy + wz * z) / l, l * z * (yy * dx - x * dy) / rho2, (x * dy - yy * dx) / rho2]
+        return [dx, dy, dz, (wx * x + wy * yy + wz * z) / l,
+                l * z * (yy * dx - x * dy) / rho2, (x * dy - yy * dx) / rho2]
 
     return f
 
@@ -90,7 +91,8 @@ def run_stages(stages, L, l):
     y = np.array([*L, 0.0, 0.0, 0.0])
     for schedule, duration, moving in stages:
         if duration > 0:
-            r = solve_ivp(augmented_rhs(schedule, duration if moving else 0.0, l), (0, duration), y, rtol=RTOL, atol=ATOL)
+            r = solve_ivp(augmented_rhs(schedule, duration if moving else 0.0, l), (0, duration), y,
+                          rtol=RTOL, atol=ATOL)
             y = r.y[:, -1]
     return y[:3], y[3], y[4], y[5]
 
@@ -166,12 +168,13 @@ def main() -> None:
         theirs = scipy_construction(m, n, l, shape_time, args.scan_points)
         best_scipy = min(best_scipy, time.perf_counter() - start)
 
-    print(f"513XD construction ({m} somersaults, {n} twists, l = {l:g}, tau_shape = {shape_time}, rtol = atol = {RTOL:g})")
+    print(f"513XD construction ({m} somersaults, {n} twists, l = {l:g}, tau_shape = {shape_time}, "
+          f"rtol = atol = {RTOL:g})")
     print(f"{'':28s} {'total time (s)':>16s} {'tau1':>12s} {'tau3':>12s} {'tau5':>12s} {'E5':>14s} {'ms':>10s}")
     print(f"{'divecore.build_dive':28s} {ours.total_time:16.10f} {ours.tau1:12.8f} {ours.tau3:12.8f} {ours.tau5:12.8f} "
           f"{ours.energy5:14.6f} {1e3 * best:10.2f}   (best of {args.repeat})")
-    print(f"{'scipy (solve_ivp, rhs (b))':28s} {theirs['total_time']:16.10f} {theirs['tau1']:12.8f} {theirs['tau3']:12.8f} "
-          f"{theirs['tau5']:12.8f} {theirs['energy5']:14.6f} {1e3 * best_scipy:10.2f}   "
+    print(f"{'scipy (solve_ivp, rhs (b))':28s} {theirs['total_time']:16.10f} {theirs['tau1']:12.8f} "
+          f"{theirs['tau3']:12.8f} {theirs['tau5']:12.8f} {theirs['energy5']:14.6f} {1e3 * best_scipy:10.2f}   "
           f"(best of {args.scipy_repeat}, {args.scan_points} scan points)")
     rel = abs(theirs["total_time"] - ours.total_time) / ours.total_time
     print(f"scipy: T3 = {theirs['period3']:.6f} s (divecore {ours.period3:.6f}), T5 = {theirs['period5']:.6f} s "

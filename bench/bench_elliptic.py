@@ -55,7 +55,8 @@ def main() -> None:
         diff = float(np.max(np.abs(a - b) / np.maximum(1, np.abs(b))))
         t_ours = best_time(ours, args.repeat)
         t_theirs = best_time(theirs, args.repeat)
-        print(f"{name:10s} {1e9 * t_ours / count:15.1f} {1e9 * t_theirs / count:12.1f} {t_theirs / t_ours:15.2f} {diff:11.1e}")
+        print(f"{name:10s} {1e9 * t_ours / count:15.1f} {1e9 * t_theirs / count:12.1f} {t_theirs / t_ours:15.2f} "
+              f"{diff:11.1e}")
 
 
 if __name__ == "__main__":

@@ -199,8 +199,8 @@ def divecore_rhs_calls(L3, taus, samples=20):
     """Right-hand-side calls per timing of divecore's move (its rigid stage is exact: 0 calls)."""
     orbit = divecore.RigidOrbit(divecore.Body.frohlich().inertia(*DU), L3)
     picks = taus[np.linspace(0, len(taus) - 1, min(samples, len(taus))).astype(int)]
-    calls = [divecore.run([divecore.Stage.move("HL", SHAPE_TIME)], orbit(float(t)), exact_rigid=True).stages[0].rhs_calls
-             for t in picks]
+    move = [divecore.Stage.move("HL", SHAPE_TIME)]
+    calls = [divecore.run(move, orbit(float(t)), exact_rigid=True).stages[0].rhs_calls for t in picks]
     return float(np.mean(calls))
 
 
@@ -239,7 +239,8 @@ def main() -> None:
         else:
             calls = float(np.mean(calls))
         calls = (calls, float("nan"))
-        results["(d) divecore.scan_e5"] = (np.asarray(scan.energy), np.arange(len(taus)), 1e6 * seconds / len(taus), calls)
+        results["(d) divecore.scan_e5"] = (np.asarray(scan.energy), np.arange(len(taus)),
+                                           1e6 * seconds / len(taus), calls)
         scan1, seconds1 = best_of(lambda: divecore.scan_e5(taus, realistic=True, l=L_MOMENTUM, shape_time=SHAPE_TIME,
                                                             threads=1), args.repeat)
         results["(d) divecore.scan_e5 threads=1"] = (np.asarray(scan1.energy), np.arange(len(taus)),
@@ -254,13 +255,14 @@ def main() -> None:
 
     base_name = "(d) divecore.scan_e5" if "(d) divecore.scan_e5" in results else "(d) divecore.kick_timing_energies"
     base_us = results[base_name][2]
-    print(f"{'method':40s} {'timings':>8s} {'us/timing':>11s} {'rhs calls/timing (rest)':>24s} {'/ ' + base_name[4:]:>30s} "
-          f"{'max rel diff E5':>16s}")
+    print(f"{'method':40s} {'timings':>8s} {'us/timing':>11s} {'rhs calls/timing (rest)':>24s} "
+          f"{'/ ' + base_name[4:]:>30s} {'max rel diff E5':>16s}")
     worst = 0.0
     for name, (values, where, us, calls) in results.items():
         diff = float(np.max(np.abs(values - reference[where]) / np.abs(reference[where])))
         worst = max(worst, diff)
-        print(f"{name:40s} {len(where):8d} {us:11.1f} {fmt(calls[0]):>14s} ({fmt(calls[1]):>6s}) {us / base_us:30.1f} {diff:16.2e}")
+        print(f"{name:40s} {len(where):8d} {us:11.1f} {fmt(calls[0]):>14s} ({fmt(calls[1]):>6s}) "
+              f"{us / base_us:30.1f} {diff:16.2e}")
     for label, L in (("(c)", L3c), ("(b)", L3b), ("(a)", L3a)):
         print(f"L3(0) after LU, {label} against divecore: {np.max(np.abs(L - L3)) / L_MOMENTUM:.1e} relative")
     i = int(np.argmax(reference))

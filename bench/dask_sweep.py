@@ -37,8 +37,8 @@ def main() -> None:
     taus = np.linspace(args.tau3[0], args.tau3[1], int(args.tau3[2]))
 
     start = time.perf_counter()
-    with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-            Client(cluster) as client:
+    with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
         futures = [client.submit(e5_row, l, taus, pure=False) for l in ls]
         distributed = np.vstack(client.gather(futures))
     t_distributed = time.perf_counter() - start

@@ -74,11 +74,13 @@ def test_textbook_values():
     assert np.allclose(B.Cuboid(1.0, 2.0, 3.0, mass=12.0).inertia, np.diag([13.0, 10.0, 5.0]), rtol=1e-15)
     cyl = B.Cylinder(r, h, mass=m)
     assert np.allclose(cyl.inertia, np.diag([m * (3 * r * r + h * h) / 12] * 2 + [m * r * r / 2]), rtol=1e-15)
-    assert np.allclose(B.Cylinder(r, h, axis="x", mass=m).inertia, np.diag([m * r * r / 2] + [m * (3 * r * r + h * h) / 12] * 2))
+    assert np.allclose(B.Cylinder(r, h, axis="x", mass=m).inertia,
+                       np.diag([m * r * r / 2] + [m * (3 * r * r + h * h) / 12] * 2))
     # a full cone (apex at +h/2): I_axis = 3/10 m r^2, I_transverse about the centre of mass =
     # 3/20 m r^2 + 3/80 m h^2, centre of mass h/4 from the base
     cone = B.TruncatedCone(r, 0.0, h, mass=m)
-    assert np.allclose(cone.inertia, np.diag([3 / 20 * m * r * r + 3 / 80 * m * h * h] * 2 + [0.3 * m * r * r]), rtol=1e-14)
+    assert np.allclose(cone.inertia, np.diag([3 / 20 * m * r * r + 3 / 80 * m * h * h] * 2 + [0.3 * m * r * r]),
+                       rtol=1e-14)
     assert np.allclose(cone.centre_of_mass, [0, 0, -h / 2 + h / 4], atol=1e-15)
     assert math.isclose(cone.volume, math.pi * r * r * h / 3, rel_tol=1e-15)
     # a frustum with r0 = r1 is the cylinder; one with r1 -> r0 is continuous
@@ -211,7 +213,8 @@ def test_frohlich_rebuild_against_appendix_a():
     print("  I_l", np.diag(left.inertia), "paper (0.176, 0.176, 0.005)")
     print("  J_b^l", left.joint_on_parent, "paper (0, 0.2, 0.5196);  J_l^b", left.joint_on_self, "paper (0, 0, 0.3647)")
     print("  I_s", np.diag(Is), "paper", PAPER_IS, " rounded data", np.diag(paper.inertia(math.pi, math.pi)))
-    print("  J_t", body.principal(0.0, math.pi)[1], "paper", PAPER_JT, " rounded data", paper.principal(0.0, math.pi)[1])
+    print("  J_t", body.principal(0.0, math.pi)[1], "paper", PAPER_JT,
+          " rounded data", paper.principal(0.0, math.pi)[1])
     print("  a", np.round(body.abduction_constants(), 4), "paper", PAPER_A)
 
 
@@ -259,7 +262,8 @@ def test_round_trip(tmp_path, which):
     else:  # a body with a full (non-diagonal) trunk inertia
         trunk = B.segment_from_parts("trunk", [B.Cuboid(0.2, 0.3, 0.6, mass=30.0, rotation=divecore.rotation_x(0.2))])
         arm = B.segment_from_parts("arm", [B.Cylinder(0.05, 0.6, mass=4.0, position=(0, 0, -0.3))], joint=(0, 0, 0),
-                                   parent=0, joint_on_parent=(0, 0.2, 0.25), axis=(0.3, 0.1, 1.0), direction=-1, coordinate=0)
+                                   parent=0, joint_on_parent=(0, 0.2, 0.25), axis=(0.3, 0.1, 1.0), direction=-1,
+                                   coordinate=0)
         body = divecore.Body([trunk, arm], ["q"])
     path = tmp_path / "body.json"
     B.save_body(body, path)
@@ -470,13 +474,15 @@ ARGUMENTS = [
     (lambda: B.Cylinder(0.1, 1, axis="w", mass=1.0), ValueError, "axis = 'w' is not one of 'x', 'y', 'z'"),
     (lambda: B.Cylinder(0.1, 1, axis=2, mass=1.0), TypeError, "axis must be a string, got int"),
     (lambda: B.Sphere(0.1, mass=1.0, position=(0, 0)), ValueError, r"position must have shape \(3,\)"),
-    (lambda: B.Sphere(0.1, mass=1.0, position=(0, 0, math.inf)), ValueError, r"position = \[0.0, 0.0, inf\] is not finite"),
+    (lambda: B.Sphere(0.1, mass=1.0, position=(0, 0, math.inf)), ValueError,
+     r"position = \[0.0, 0.0, inf\] is not finite"),
     (lambda: B.Sphere(0.1, mass=1.0, rotation="R"), TypeError, "rotation must be"),
     (lambda: B.Sphere(0.1, mass=1.0, rotation=2 * np.eye(3)), ValueError, "is not a proper rotation"),
     (lambda: B.combine([(1.0, "c", np.eye(3))]), TypeError, r"combine: parts\[0\].centre must be"),
     (lambda: B.combine([(0.0, (0, 0, 0), np.eye(3))]), ValueError, r"combine: parts\[0\].mass = 0.0 is outside"),
     (lambda: B.segment_from_parts(1, [B.Sphere(0.1, mass=1.0)]), TypeError, "name must be a string, got int"),
-    (lambda: B.segment_from_parts("s", [B.Sphere(0.1, mass=1.0)], principal="yes"), TypeError, "principal must be True"),
+    (lambda: B.segment_from_parts("s", [B.Sphere(0.1, mass=1.0)], principal="yes"), TypeError,
+     "principal must be True"),
     (lambda: B.segment_from_parts("s", [B.Sphere(0.1, mass=1.0)], joint=(0, 0, math.nan)), ValueError,
      r"joint = \[0.0, 0.0, nan\] is not finite"),
     (lambda: B.load_body(3), TypeError, "path must be a str or os.PathLike, got int"),

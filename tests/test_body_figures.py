@@ -52,7 +52,8 @@ def _poses(name, data):
 
 
 def test_registry():
-    drawn = [body_plots.model, body_plots.equilibria, body_plots.fastkicks, body_plots.five_stage, body_plots.nine_stage]
+    drawn = [body_plots.model, body_plots.equilibria, body_plots.fastkicks, body_plots.five_stage,
+             body_plots.nine_stage]
     assert [plots.FIGURES[name].draw for name in BODY_FIGURES] == drawn
 
 

@@ -185,7 +185,8 @@ def test_json_keys(dive):
     for key in ("l", "shape_time", "somersaults", "twists", "total_time", "total_area", "stages"):
         assert key in d
     stage = d["stages"][0]
-    assert set(stage) >= {"stage", "shape", "energy", "period", "time", "area", "dynamic_phase", "somersaults", "twists"}
+    assert set(stage) >= {"stage", "shape", "energy", "period", "time", "area", "dynamic_phase", "somersaults",
+                          "twists"}
     assert stage["period"] is None and d["stages"][4]["period"] > 0
     assert d["stages"][4]["area"] == pytest.approx(dive.summaries[4].area)  # A_i, not divided by l^2
 

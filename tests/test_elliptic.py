@@ -141,7 +141,8 @@ def test_ellipj_against_mpmath(u_max):
         "dn": _max_abs(dn, [r[2] for r in refs]),
         "ph": max(float(abs(mp.mpf(float(g)) - r[3]) / max(1, abs(r[3]))) for g, r in zip(ph, refs)),
     }
-    print(f"\nellipj |u| <= {u_max:g}: {u.size} points, max abs errors " + ", ".join(f"{k} {v:.3g}" for k, v in errs.items()))
+    print(f"\nellipj |u| <= {u_max:g}: {u.size} points, max abs errors "
+          + ", ".join(f"{k} {v:.3g}" for k, v in errs.items()))
     for v in errs.values():
         assert v <= ABS_TOL
 

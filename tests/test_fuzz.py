@@ -2,8 +2,10 @@
 more than 10^4 calls in all. Each call must return (with no NaN in what it returns) or raise
 ValueError, TypeError, divecore.IntegrationError or OSError; anything else, a crash or a hang
 fails. A watchdog ends the process if one call runs past WATCHDOG seconds (a hang, not a speed
-test), writing every thread's traceback to WATCHDOG_LOG (pytest captures stderr, so it would be lost), and memory is capped at MEMORY bytes so that a runaway allocation is a
-MemoryError that fails the test, not the machine running out. Not in the default run: `python -m pytest -m fuzz` (README, .ci/run)."""
+test), writing every thread's traceback to WATCHDOG_LOG (pytest captures stderr, so it would be
+lost), and memory is capped at MEMORY bytes so that a runaway allocation is a MemoryError that
+fails the test, not the machine running out. Not in the default run: `python -m pytest -m fuzz`
+(README, .ci/run)."""
 
 from __future__ import annotations
 
@@ -182,7 +184,8 @@ TARGETS = [
     ("Body.centres", BODY.centres, [arg(angles), arg(angles)], {}),
     ("Body.principal", BODY.principal, [arg(angles), arg(angles)], {}),
     ("Body.tilt", BODY.tilt, [arg(words)], {}),
-    ("Body.tilt_between", BODY.tilt_between, [arg(st.lists(angles, max_size=3)), arg(st.lists(angles, max_size=3))], {}),
+    ("Body.tilt_between", BODY.tilt_between,
+     [arg(st.lists(angles, max_size=3)), arg(st.lists(angles, max_size=3))], {}),
     ("abduction_inertia", divecore.abduction_inertia, [arg(st.just(BODY)), arg(angles), arg(angles)], {}),
     ("abduction_momentum_coefficients", divecore.abduction_momentum_coefficients,
      [arg(st.just(BODY)), arg(angles), arg(angles)], {}),
@@ -261,7 +264,8 @@ TARGETS = [
     ("TruncatedCone", divecore.TruncatedCone, [arg(small), arg(small), arg(small)], {"mass": arg(st.floats(-1, 10))}),
     ("StadiumSolid", divecore.StadiumSolid, [arg(small), arg(small), arg(small), arg(small), arg(small)],
      {"mass": arg(st.floats(-1, 10))}),
-    ("segment_from_parts", divecore.segment_from_parts, [arg(words), arg(st.lists(st.just(divecore.Sphere(0.1, mass=1))))],
+    ("segment_from_parts", divecore.segment_from_parts,
+     [arg(words), arg(st.lists(st.just(divecore.Sphere(0.1, mass=1))))],
      {"joint": arg(vec3), "parent": arg(ints), "coordinate": arg(ints), "direction": arg(floats)}),
 ]
 

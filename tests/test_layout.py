@@ -19,8 +19,8 @@ PACKAGE_DIR = os.path.dirname(BODY_DIR)
 MODULES = sorted(f"divecore.body.{f[:-3]}" for f in os.listdir(BODY_DIR) if f.endswith(".py") and f != "__init__.py")
 OPTIONAL = ("yeadon", "matplotlib")
 #: the allowed order: a module may import (at module level) only modules of a lower rank
-RANK = {"divecore.body.geometry": 0, "divecore.body.solids": 0, "divecore.body.frohlich": 1, "divecore.body.files": 1, "divecore.body.yeadon": 2,
-        "divecore.body.registry": 3, "divecore.body": 4}
+RANK = {"divecore.body.geometry": 0, "divecore.body.solids": 0, "divecore.body.frohlich": 1, "divecore.body.files": 1,
+        "divecore.body.yeadon": 2, "divecore.body.registry": 3, "divecore.body": 4}
 MAX_LINES = 500
 COMPILED = "divecore._core"  # the extension module: a submodule without a source file
 
@@ -163,7 +163,8 @@ def test_the_package_is_seen_whole():
 def test_every_module_imports_alone_in_a_fresh_interpreter():
     """Each module imported first in its own interpreter (so no import circle can hide behind an
     import order), without any optional package."""
-    code = "import sys, importlib; importlib.import_module(sys.argv[1]); print(' '.join(m for m in {!r} if m in sys.modules))"
+    code = ("import sys, importlib; importlib.import_module(sys.argv[1]); "
+            "print(' '.join(m for m in {!r} if m in sys.modules))")
     runs = {m: subprocess.Popen([sys.executable, "-c", code.format(HEAVY), m], stdout=subprocess.PIPE,
                                 stderr=subprocess.PIPE, text=True) for m in ALL_MODULES}
     for module, run in runs.items():

@@ -265,7 +265,8 @@ def som2twi():
     return kick_model.som2twi()
 
 
-@pytest.mark.parametrize("build, stages", [(kick_model.five_stage, [1, 3, 5]), (kick_model.nine_stage, [1, 3, 5, 7, 9])])
+@pytest.mark.parametrize("build, stages",
+                         [(kick_model.five_stage, [1, 3, 5]), (kick_model.nine_stage, [1, 3, 5, 7, 9])])
 def test_kick_model_dive_tables(build, stages):
     t = build(1.5, 5)
     assert isinstance(t, Table) and len(t) == len(stages)

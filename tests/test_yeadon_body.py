@@ -119,7 +119,8 @@ def test_posed_inertia_against_rotated_default_segments(body, human, shape):
     """R I R^T and rotated centres about the shoulders, computed here from yeadon's default data."""
     al, ar = shape
     seg = default_segments(human)
-    shoulders = {"left_arm": P @ np.asarray(human.A1.pos).reshape(3), "right_arm": P @ np.asarray(human.B1.pos).reshape(3)}
+    shoulders = {"left_arm": P @ np.asarray(human.A1.pos).reshape(3),
+                 "right_arm": P @ np.asarray(human.B1.pos).reshape(3)}
     rots = {"left_arm": rx(al), "right_arm": rx(-ar)}
     parts = [seg[k] for k in TRUNK_SEGMENTS]
     for arm, keys in ARM_SEGMENTS.items():

@@ -107,9 +107,9 @@ def _scan(args: argparse.Namespace) -> str:
         print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} timings, {rate:,.0f}/s",
               end="", file=sys.stderr, flush=True)
 
-    result = scan_e5(taus, realistic=args.realistic, kick=args.kick, l=args.l, shape_time=args.shape_time, body=_body(args),
-                     threads=args.threads, rtol=args.rtol, atol=args.rtol, chunk=max(1, args.n // 100),
-                     progress=progress)
+    result = scan_e5(taus, realistic=args.realistic, kick=args.kick, l=args.l, shape_time=args.shape_time,
+                     body=_body(args), threads=args.threads, rtol=args.rtol, atol=args.rtol,
+                     chunk=max(1, args.n // 100), progress=progress)
     if show:
         print(file=sys.stderr)
     done = result.count

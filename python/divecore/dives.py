@@ -1,4 +1,5 @@
-"""Whole dives with realistic arm moves: the 9-stage (sec:513XD) and 5-stage constructions for any m, n, l, tau_shape."""
+"""Whole dives with realistic arm moves: the 9-stage (sec:513XD) and 5-stage constructions for any m, n, l,
+tau_shape."""
 
 from __future__ import annotations
 
@@ -63,7 +64,8 @@ class DiveResult:
                     doc="time in stage 5, s: 9-stage, the middle UD rest (fig:E7slow); 5-stage, None (stage 5 is "
                     "the final pure somersault, tau1)")
     tau1 = property(lambda self: self._dive.tau1,
-                    doc="time in stage 1, s, the pure somersault at each end: tau_1 = tau_9 (9-stage), tau_1 = tau_5 (5-stage)")
+                    doc="time in stage 1, s, the pure somersault at each end: tau_1 = tau_9 (9-stage), "
+                    "tau_1 = tau_5 (5-stage)")
     period3 = property(lambda self: self._dive.period3, doc="T_3 of the DU orbit after the LU move, s (both)")
     period5 = property(lambda self: self._nine(self._dive.period5),
                        doc="T_5 of the UD orbit after the HL move, s (9-stage); None in a 5-stage dive")
@@ -112,7 +114,8 @@ class DiveResult:
         """tab:513XD for this dive (tab:5stage's layout for a 5-stage dive)."""
         s = self.summary
         title = (
-            f"{self.name + ': ' if self.name else ''}{self.somersaults:g} somersaults, {self.twists} twist{'' if self.twists == 1 else 's'}, "
+            f"{self.name + ': ' if self.name else ''}{self.somersaults:g} somersaults, "
+            f"{self.twists} twist{'' if self.twists == 1 else 's'}, "
             f"l = {self.l:g} kg m^2/s, tau_shape = {self.shape_time:g} s"
         )
         totals = {
@@ -125,8 +128,8 @@ class DiveResult:
         }
         if self.mechanism == "nine-stage":
             choice = (
-                f"tau_3 = tau_7 = {self.tau3:.4f} s = {self.tau3 / self.period3:.4f} T_3 (maximum E_5 = {self.energy5:.2f}); "
-                f"tau_5 = {self.tau5:.4f} s = ({self.whole_periods5} + "
+                f"tau_3 = tau_7 = {self.tau3:.4f} s = {self.tau3 / self.period3:.4f} T_3 "
+                f"(maximum E_5 = {self.energy5:.2f}); tau_5 = {self.tau5:.4f} s = ({self.whole_periods5} + "
                 f"{self.tau5 / self.period5 - self.whole_periods5:.4f}) T_5; tau_1 = tau_9 = {self.tau1:.4f} s."
             )
         else:

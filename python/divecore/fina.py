@@ -73,7 +73,8 @@ def dive_from_code(code: str, l: float = 100.0, shape_time: float = 0.25, *, bod
         why = {
             "straight": "the arms move during the dive, which FINA calls the free position (D)",
             "pike": "a pike needs hip joints, which the three-segment model (trunk and two arms) does not have",
-            "tuck": "a tuck needs hip and knee joints, which the three-segment model (trunk and two arms) does not have",
+            "tuck": "a tuck needs hip and knee joints, which the three-segment model (trunk and two arms) "
+                    "does not have",
         }[fina.position]
         raise DiveImpossible(f"{fina.code}: the {fina.position} position ({fina.code[-1]}) is not built: {why}")
     if fina.half_twists == 0:

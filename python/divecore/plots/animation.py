@@ -17,8 +17,9 @@ orientation: a point x of segment i is at R(q(t)) (C_i + R_i x). The centre of m
 centre of the picture (the model has no translation). The ellipsoids are meshed, projected
 orthographically onto a fixed viewing plane (seen from the athlete's left at take-off, slightly from
 the front and above, so the somersault turns in the picture plane), hidden faces dropped, the rest
-painted far to near (segment by segment, by the depth of their centres) and shaded by the cosine between their normal and a light fixed to the viewer;
-the trunk's back (local x < 0) is darker than its front, which makes the twist visible.
+painted far to near (segment by segment, by the depth of their centres) and shaded by the cosine
+between their normal and a light fixed to the viewer; the trunk's back (local x < 0) is darker than
+its front, which makes the twist visible.
 
 Running counts: the trajectory's own running integrals (`divecore.Trajectory`): the somersault is
 Cabrera's, (dynamic phase - area / l^2) / 2 pi (eq:cab), the twist the winding of L about the body
@@ -111,8 +112,9 @@ def frame_times(total_time: float, fps: float = 25, speed: float = 1.0) -> np.nd
     speed = _checks.positive("speed", speed)
     exact = total * fps / speed
     if not exact <= MAX_FRAMES:
-        raise ValueError(f"the animation would have {exact:.3g} frames (total_time * fps / speed = {total:g} * {fps:g} / "
-                         f"{speed:g}); at most {MAX_FRAMES}: lower fps or raise speed")
+        raise ValueError(f"the animation would have {exact:.3g} frames "
+                         f"(total_time * fps / speed = {total:g} * {fps:g} / {speed:g}); "
+                         f"at most {MAX_FRAMES}: lower fps or raise speed")
     n = max(2, math.ceil(exact - 1e-9))
     # With n = 2 the frame interval speed / fps may exceed the dive (or overflow): only 0 and T.
     t = np.append(np.arange(n - 1, dtype=float) * (speed / fps) if n > 2 else [0.0], total)
@@ -388,7 +390,10 @@ img{{display:block;border:1px solid #ccc}}#controls{{margin-top:.4em}}#slider{{w
     slider.value = k;
     counter.textContent = "frame " + (k + 1) + " / " + frames.length;
   }}
-  function play() {{ if (timer === null) {{ timer = setInterval(function () {{ show(k + 1); }}, 1000 / fps); }} button.textContent = "Pause"; }}
+  function play() {{
+    if (timer === null) {{ timer = setInterval(function () {{ show(k + 1); }}, 1000 / fps); }}
+    button.textContent = "Pause";
+  }}
   function pause() {{ if (timer !== null) {{ clearInterval(timer); timer = null; }} button.textContent = "Play"; }}
   button.addEventListener("click", function () {{ if (timer === null) {{ play(); }} else {{ pause(); }} }});
   slider.addEventListener("input", function () {{ pause(); show(parseInt(slider.value, 10)); }});

@@ -64,7 +64,8 @@ def E5slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, bo
     fig = figure(figsize=(6.4, 4.4), layout="constrained")
     ax = fig.add_subplot()
     ax.plot(taus, E, color="C0", label=r"$E_5(\tau_3)$ (DU rest, then HL move)")
-    ax.axvline(tau3, color="k", linestyle="--", linewidth=1.0, label=rf"$\tau_3$ = {tau3:.4f} s = {tau3 / T3:.4f} $T_3$")
+    ax.axvline(tau3, color="k", linestyle="--", linewidth=1.0,
+               label=rf"$\tau_3$ = {tau3:.4f} s = {tau3 / T3:.4f} $T_3$")
     ax.plot([tau3], [dive.energy5], "o", color="C3", label=rf"maximum $E_5$ = {dive.energy5:.2f} J")
     ax.set_xlim(0.0, T3)
     ax.set_xlabel(r"time in stage 3, $\tau_3$ (s)")
@@ -105,8 +106,8 @@ def E7slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, bo
     ax.set_ylabel(r"energy of stage 7, $E_7$ (J)")
     top = ax.secondary_xaxis("top", functions=(lambda t: t / T5, lambda u: u * T5))
     top.set_xlabel(r"$\tau_5 / T_5$")
-    ax.set_title("fig:E7slow  " + _describe(dive) + "\n" + rf"$\tau_5$ = ({dive.whole_periods5} + {frac / T5:.4f}) $T_5$",
-                 fontsize=9)
+    ax.set_title("fig:E7slow  " + _describe(dive) + "\n"
+                 + rf"$\tau_5$ = ({dive.whole_periods5} + {frac / T5:.4f}) $T_5$", fontsize=9)
     ax.legend(fontsize=8)
     return fig
 

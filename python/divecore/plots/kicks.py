@@ -142,7 +142,8 @@ def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,
     last = 0.0
     for n, (P, code) in enumerate(rests):
         lon, lat = mercator(P)
-        ax3.plot(P[:, 0], P[:, 1], P[:, 2], color=colors.get(code, "C4"), linewidth=1.4, marker="o" if len(P) == 1 else None)
+        ax3.plot(P[:, 0], P[:, 1], P[:, 2], color=colors.get(code, "C4"), linewidth=1.4,
+                 marker="o" if len(P) == 1 else None)
         # continue the longitude from the previous stage (mod 2 pi removed along the whole dive)
         if n > 0:
             lon = lon + 2 * PI * np.round((last - lon[0]) / (2 * PI))
@@ -192,7 +193,8 @@ def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, *
     ax = fig.add_subplot()
     ax.plot(P7[:, 0], P7[:, 1], color="C0", label=r"$\mathbf{L}_7(t)$ (DU)")
     ax.plot(PR[:, 0], PR[:, 1], color="C3", label=r"$\mathbf{L}_R(t)$ (UD)")
-    ax.plot(F[:, 0], F[:, 1], color="C3", linestyle="--", label=r"$\mathbf{L}_9(0;\tau_7) = R_x(\mathcal{Y})\mathbf{L}_7(\tau_7)$")
+    ax.plot(F[:, 0], F[:, 1], color="C3", linestyle="--",
+            label=r"$\mathbf{L}_9(0;\tau_7) = R_x(\mathcal{Y})\mathbf{L}_7(\tau_7)$")
     ax.plot([before[0], after[0]], [before[1], after[1]], color="k", linewidth=1.4, label="HL kick")
     ax.plot([LR[0], lt[0]], [LR[1], lt[1]], color="k", linewidth=1.4, linestyle="-.", label="UH kick to $l_t$")
     ax.plot([lt[0]], [lt[1]], "o", color="k", label=r"$\mathbf{l}_t = (0, 0, -l)$")

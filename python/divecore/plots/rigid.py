@@ -65,7 +65,8 @@ def rigidorbit(l: float = 100.0, body: Body | None = None, samples: int = 400, *
     ax = add_3d(fig, 1, 1, 1)
     sphere(ax, l)
     ax.plot(P[:, 0], P[:, 1], P[:, 2], color="k", linewidth=1.6, label=r"$\mathbf{L}_3(t)$")
-    ax.plot([P[0, 0]], [P[0, 1]], [P[0, 2]], "o", color="C3", label=r"$\mathbf{L}_3(0) = R_x(-\mathcal{X})\,\mathbf{l}$")
+    ax.plot([P[0, 0]], [P[0, 1]], [P[0, 2]], "o", color="C3",
+            label=r"$\mathbf{L}_3(0) = R_x(-\mathcal{X})\,\mathbf{l}$")
     ax.plot([0.0], [l], [0.0], "o", color="C0", label=r"$\mathbf{l} = (0, l, 0)$")
     k = samples // 8
     ax.quiver(P[k, 0], P[k, 1], P[k, 2], *(P[k + 3] - P[k]) * 4, color="k", linewidth=1.2)

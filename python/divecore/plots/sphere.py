@@ -10,7 +10,8 @@ import numpy as np
 from .._core import RigidOrbit
 from ._common import MOMENTUM
 
-__all__ = ["mercator", "mercator_axes", "orbit_points", "principal_separatrices", "shade_area", "sphere", "trajectory_mercator"]
+__all__ = ["mercator", "mercator_axes", "orbit_points", "principal_separatrices", "shade_area", "sphere",
+           "trajectory_mercator"]
 
 PI = math.pi
 
