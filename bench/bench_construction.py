@@ -43,7 +43,7 @@ REST_UD = (UD[0], UD[0], UD[1], UD[1])
 
 def closed_block(shape):
     """I_xx, I_yy, I_zz, I_yz of app:components at a fixed shape."""
-    a0, a1, a2, a3, a4, a5, a6, a7 = A
+    a0, a1, a2, a3, a4, a5, a6, _a7 = A
     al, ar = shape
     cl, cr, sl, sr = math.cos(al), math.cos(ar), math.sin(al), math.sin(ar)
     c2p = math.cos(2 * al) + math.cos(2 * ar)

@@ -60,7 +60,7 @@ def cubic(t, a0, a1, tau):
 
 # ---------------------------------------------------------------------------------------------- (a)
 def numpy_inertia(al, ar):
-    a0, a1, a2, a3, a4, a5, a6, a7 = A
+    a0, a1, a2, a3, a4, a5, a6, _a7 = A
     cp, sp = np.cos(al) + np.cos(ar), np.sin(al) + np.sin(ar)
     cm, sm = np.cos(al) - np.cos(ar), np.sin(al) - np.sin(ar)
     c2p, s2m = np.cos(2 * al) + np.cos(2 * ar), np.sin(2 * al) - np.sin(2 * ar)
@@ -72,7 +72,7 @@ def numpy_inertia(al, ar):
 
 
 def numpy_shift(al, ar, dal, dar):
-    a0, a1, a2, a3, a4, a5, a6, a7 = A
+    _a0, a1, a2, a3, _a4, _a5, _a6, a7 = A
     coef_l = a7 - a1 * np.cos(al) + a2 * np.sin(al) - a3 * np.cos(al + ar)
     coef_r = -a7 + a1 * np.cos(ar) - a2 * np.sin(ar) + a3 * np.cos(al + ar)
     return np.array([coef_l * dal + coef_r * dar, 0.0, 0.0])

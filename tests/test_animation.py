@@ -100,7 +100,7 @@ def _html(tmp_path, stages):
 
 
 def test_html_self_contained(tmp_path, short_stages):
-    path, text = _html(tmp_path, short_stages)
+    _path, text = _html(tmp_path, short_stages)
     n = math.ceil(sum(s.duration for s in short_stages) * 10)
     assert "http" not in text and "//cdn" not in text and "src=\"/" not in text
     assert len(re.findall(r"data:image/png;base64,", text)) == n + 1  # n frames and the first shown

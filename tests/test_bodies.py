@@ -146,7 +146,7 @@ def test_parallel_axis():
     assert math.isclose(M2, whole.mass, rel_tol=1e-15) and np.allclose(C2, 0, atol=1e-16)
     assert np.allclose(I2, whole.inertia, rtol=1e-14)
     # off-centre parts and raw (mass, centre, inertia) tuples
-    M3, C3, I3 = B.combine([(1.0, (1.0, 0, 0), np.zeros((3, 3))), (1.0, (0, 1.0, 0), np.zeros((3, 3)))])
+    _M3, C3, I3 = B.combine([(1.0, (1.0, 0, 0), np.zeros((3, 3))), (1.0, (0, 1.0, 0), np.zeros((3, 3)))])
     assert np.allclose(C3, [0.5, 0.5, 0])
     assert np.allclose(I3, [[0.5, 0.5, 0], [0.5, 0.5, 0], [0, 0, 1.0]])
     with pytest.raises(ValueError):

@@ -21,7 +21,7 @@ def test_layout_and_twist_inertia(body):
     # unrounded segment data), so z is compared with those; x, y agree to the printed digits.
     np.testing.assert_allclose(np.diag(body.inertia(PI, PI)), [21.3188, 20.6091, 0.9948], rtol=1e-5, atol=5e-5)
     for shape in [(0.0, PI), (PI, 0.0)]:
-        p, J = body.principal(*shape)
+        _p, J = body.principal(*shape)
         np.testing.assert_allclose(J, [18.3745, 17.6925, 0.9671], rtol=1e-5, atol=5e-5)
     p_du, _ = body.principal(0.0, PI)
     p_ud, _ = body.principal(PI, 0.0)

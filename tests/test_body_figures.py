@@ -123,7 +123,7 @@ def test_model_arrows(figs):
         np.testing.assert_array_equal(start, 0.0)
         np.testing.assert_allclose(start + vector, C, atol=0)
     ends = {}
-    for start, vector, child, side in data["joint_arrows"]:
+    for start, vector, child, _side in data["joint_arrows"]:
         ends.setdefault(child, []).append(start + vector)
     assert sorted(ends) == [1, 2]
     for a, b in ends.values():
@@ -236,7 +236,7 @@ def test_three_level_body_is_drawn_composed_along_the_tree(arm_chain):
 def test_three_level_body_in_every_drawing(arm_chain, shape):
     data = body_plots.model(shape, body=arm_chain).divecore_data
     _assert_joints_hold(data["pose"])
-    for start, vector, child, side in data["joint_arrows"]:
+    for start, vector, child, _side in data["joint_arrows"]:
         joint = data["pose"]["joints"][child - 1]["from_self"]
         np.testing.assert_allclose(start + vector, joint, rtol=0, atol=1e-12)
     _assert_joints_hold(body_plots.equilibria(shape, body=arm_chain).divecore_data["pose"])

@@ -72,7 +72,7 @@ def test_ctrl_c_stops_cleanly_and_keeps_what_was_done(tmp_path):
                 seen += os.read(process.stderr.fileno(), 4096)
         assert b"timings" in seen, "no progress bar on stderr"
         process.send_signal(signal.SIGINT)
-        stdout, stderr = process.communicate(timeout=60)
+        _stdout, stderr = process.communicate(timeout=60)
     finally:
         if process.poll() is None:
             process.kill()

@@ -228,7 +228,7 @@ def test_identities_on_arrays():
     assert np.max(np.abs(sn**2 + cn**2 - 1)) <= 1e-14
     assert np.max(np.abs(dn**2 + m * sn**2 - 1)) <= 1e-14
     k = divecore.ellipk(m)
-    sn4, cn4, dn4, ph4 = divecore.ellipj(u + 4 * k, m)  # u + 4K is rounded: tolerance ~ ulp(|u| + 4K)
+    sn4, _cn4, _dn4, ph4 = divecore.ellipj(u + 4 * k, m)  # u + 4K is rounded: tolerance ~ ulp(|u| + 4K)
     assert np.max(np.abs(sn4 - sn)) <= 1e-13
     assert np.max(np.abs(ph4 - ph - 2 * np.pi)) <= 1e-12
     # Legendre: E K' + E' K - K K' = pi/2

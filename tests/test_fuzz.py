@@ -330,7 +330,7 @@ def test_command_line(argv, capsys):
         status = exit.code
     finally:
         faulthandler.cancel_dump_traceback_later()
-    out, err = capsys.readouterr()
+    _out, err = capsys.readouterr()
     assert "Traceback" not in err
     if status not in (0, None):
         assert len(err.strip().splitlines()) == 1, err

@@ -109,7 +109,7 @@ def test_final_rest_at_equilibrium():
 
 
 def test_9stage_entries(nine, body):
-    s1, s3, s5, s7, s9 = nine
+    _s1, s3, s5, s7, _s9 = nine
     assert [r["shape"] for r in nine] == ["UU", "DU", "UD", "DU", "UU"]
     assert s5["energy"] / L**2 == pytest.approx(0.1835, rel=PAPER)  # tab:9stage E_5 = 0.1835 l^2
     assert s5["period"] * L == pytest.approx(11.3854, rel=PAPER)  # T_5 = 11.3854 / l

@@ -23,7 +23,7 @@ parameters = st.one_of(
 @FAST
 @given(m=parameters, u=st.floats(-1e3, 1e3))
 def test_jacobi_functions_against_mpmath_and_identities(m, u):
-    sn, cn, dn, ph = divecore.ellipj(u, m)
+    sn, cn, dn, _ph = divecore.ellipj(u, m)
     mpmath.mp.dps = 30
     # Absolute 1e-14, scaled by the conditioning |u| eps of the argument itself.
     tolerance = 1e-14 + 4e-16 * abs(u)

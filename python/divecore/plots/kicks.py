@@ -150,11 +150,11 @@ def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,
         ax.plot(lon, lat, color=colors.get(code, "C4"), linewidth=1.4, marker="o" if len(P) == 1 else None,
                 label=f"stage {2 * n + 1} {code}")
         last = lon[-1]
-    for before, after, code in kicks:
+    for before, after, _code in kicks:
         ax3.plot(*np.stack([before, after]).T, color="k", linestyle="--", linewidth=0.9)
     # the kicks in the Mercator panel, between the stages they join
     lines = list(ax.lines)
-    for k, (before, after, code) in enumerate(kicks):
+    for k, (_before, _after, code) in enumerate(kicks):
         a, b = lines[k], lines[k + 1]
         ax.plot([a.get_xdata()[-1], b.get_xdata()[0]], [a.get_ydata()[-1], b.get_ydata()[0]], color="k",
                 linestyle="--", linewidth=0.9)
@@ -178,7 +178,7 @@ def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, *
     R_x(Y) L_7(tau_7) (red dashed), [3] the HL kick L_7(tau_7) -> L_R, [4] the UH kick L_R -> l_t,
     [5] l_t = (0, 0, -l)."""
     samples = check_samples(samples)
-    body, X, Y, ly = _kick_model(l, body)
+    body, _X, Y, _ly = _kick_model(l, body)
     table = kick_model.som2twi(l, body)
     stages = kick_model.som2twi_sequence(l, body)
     summary = run(stages, l=l, body=resolve_body(body))
@@ -213,7 +213,7 @@ def som2twi(l: float = 100.0, body: Body | None = None, samples: int = 2000, **_
     the start l and the end l_t."""
     samples = check_samples(samples)
     stages = kick_model.som2twi_sequence(l, body)
-    summary, rests, kicks = _kick_path(stages, l, body, samples)
+    _summary, rests, kicks = _kick_path(stages, l, body, samples)
     fig = figure(figsize=(6.4, 6.0), layout="constrained")
     ax = fig.add_subplot()
     colors = {"UU": "k", "DU": "C3", "UD": "C0"}
