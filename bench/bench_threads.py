@@ -54,7 +54,7 @@ def main() -> None:
     print(f"{args.timings} timings, {cores} cores")
     one = best(lambda: divecore.scan_e5(taus, threads=1))
     for threads in sorted({2, cores}):
-        t = best(lambda: divecore.scan_e5(taus, threads=threads))
+        t = best(lambda threads=threads: divecore.scan_e5(taus, threads=threads))
         same = np.array_equal(divecore.scan_e5(taus, threads=threads).energy, reference)
         print(f"threads={threads}: {1e6 * t / args.timings:7.2f} us/timing; speed-up over 1 thread {one / t:5.2f}x; "
               f"identical results: {same}")

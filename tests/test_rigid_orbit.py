@@ -79,7 +79,7 @@ def test_solid_angle_against_area_integral(body):
         R = orbit.principal_rotation
         J = orbit.principal_moments
 
-        def integrand(t):
+        def integrand(t, R=R, orbit=orbit, J=J):  # this case's orbit, bound now
             Lp = R.T @ orbit(t)
             dL = np.cross(Lp, Lp / J)
             return -Lp[2] * (Lp[0] * dL[1] - Lp[1] * dL[0]) / (Lp[0] ** 2 + Lp[1] ** 2) / L
