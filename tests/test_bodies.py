@@ -402,7 +402,7 @@ def test_file_errors(tmp_path):
         B.load_body(wrong)
     with pytest.raises(ValueError, match=r"\.json or \.toml"):
         B.load_body(tmp_path / "body.yaml")
-    with pytest.raises(ValueError, match="written as .json"):
+    with pytest.raises(ValueError, match=r"written as \.json"):
         B.save_body(divecore.Body.frohlich(), tmp_path / "body.txt")
 
 

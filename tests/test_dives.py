@@ -209,7 +209,7 @@ def test_the_mechanism_is_chosen_in_cpp_and_carried_on_the_result():
     forced = divecore.build_dive(1.5, 1, L, 0.25, mechanism="five-stage")
     assert forced.mechanism == "five-stage" and forced.total_time == five.total_time
     assert divecore.build_dive(1.5, 5, L, 0.25, mechanism="nine-stage").total_time == nine.total_time
-    with pytest.raises(divecore.DiveImpossible, match="1 twist is fewer than this mechanism gives.*3 twists"):
+    with pytest.raises(divecore.DiveImpossible, match=r"1 twist is fewer than this mechanism gives.*3 twists"):
         divecore.build_dive(1.5, 1, L, 0.25, mechanism="nine-stage")
     # Too few somersaults is not a reason to change mechanism.
     with pytest.raises(divecore.DiveImpossible, match="pure somersault would be negative"):

@@ -196,7 +196,7 @@ def test_infeasible_dive_message():
     assert msg.startswith("5 twists is the most this 5-stage dive allows with 1.5 somersaults: with 6")
     c = km.five_stage_coefficients()
     assert f"tau_1 = {(c['tau1_m'] * 1.5 - c['tau1_n'] * 6) / L:.2g} s" in msg
-    with pytest.raises(ValueError, match="12 twists is the most this 9-stage dive allows with 1.5 somersaults"):
+    with pytest.raises(ValueError, match=r"12 twists is the most this 9-stage dive allows with 1\.5 somersaults"):
         km.nine_stage(1.5, 13)
     with pytest.raises(ValueError, match="too few for any twist"):
         km.five_stage(0.1, 1)

@@ -222,7 +222,7 @@ def test_ranges_widen_what_a_body_accepts(tmp_path):
     with pytest.raises(ValueError, match="ranges: unknown coordinate 'alpha_x'"):
         divecore.body_from_dict(d)
     d["ranges"] = {"alpha_l": [1, 0]}
-    with pytest.raises(ValueError, match="ranges.alpha_l: lower = 1 must be below upper = 0"):
+    with pytest.raises(ValueError, match=r"ranges\.alpha_l: lower = 1 must be below upper = 0"):
         divecore.body_from_dict(d)
     import pickle
 
