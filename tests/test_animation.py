@@ -68,7 +68,7 @@ def test_frames_not_blank_and_differ(short_stages):
     # the diver itself moves, not only the clock: compare the lower half (no text there)
     lower = [a[SIZE[1] // 2:] for a in arrays]
     assert np.abs(lower[0] - lower[-1]).sum() > 0
-    assert [f.code for f in fr][0] == "UU" and fr[-1].code == "DU"
+    assert fr[0].code == "UU" and fr[-1].code == "DU"
 
 
 def test_running_counts_end_at_the_dive(dive):

@@ -85,7 +85,7 @@ def _orbit_text(row, p: float, l: float) -> str:
     quarter = 4 * c / row.period
     index = row.stage
     if abs(quarter - round(quarter)) < 1e-9 and round(quarter) % 4:
-        cs = {1: f"T_{index}/4", 2: f"T_{index}/2", 3: f"3T_{index}/4"}[int(round(quarter)) % 4]
+        cs = {1: f"T_{index}/4", 2: f"T_{index}/2", 3: f"3T_{index}/4"}[round(quarter) % 4]
     elif abs(quarter - round(quarter)) < 1e-9:
         cs = "0"
     else:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping
-from typing import Any, Callable, NamedTuple, Optional
+from typing import Any, Callable, NamedTuple
 
 from .._core import Body
 from .files import body_from_dict, load_body
@@ -25,7 +25,7 @@ class NamedBody(NamedTuple):
 
     factory: Callable[..., Body]
     description: str
-    argument: Optional[str] = None
+    argument: str | None = None
 
     def usage(self, name: str) -> str:
         return name if self.argument is None else f"{name}:{self.argument}"
@@ -62,7 +62,7 @@ def body_help() -> str:
     return f"body model: {named}, or a .json/.toml body file"
 
 
-def _named(spec: str) -> Optional[Body]:
+def _named(spec: str) -> Body | None:
     """The Body of a name in ``NAMED_BODIES`` ("name" or "name:argument"), None if ``spec`` is none."""
     key = spec.strip()
     entry = NAMED_BODIES.get(key.lower())
