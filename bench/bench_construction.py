@@ -98,9 +98,14 @@ def run_stages(stages, L, l):
 
 
 def scipy_construction(somersaults, twists, l, shape_time, scan_points):
-    move = lambda sch: closed_rhs(sch, shape_time)
-    rest = lambda schedule: closed_rhs(schedule, 0.0)
-    ivp = lambda f, T, y, **kw: solve_ivp(f, (0, T), y, rtol=RTOL, atol=ATOL, **kw)
+    def move(schedule):
+        return closed_rhs(schedule, shape_time)
+
+    def rest(schedule):
+        return closed_rhs(schedule, 0.0)
+
+    def ivp(f, T, y, **kw):
+        return solve_ivp(f, (0, T), y, rtol=RTOL, atol=ATOL, **kw)
 
     # 1. stage 2 and the DU orbit of stage 3
     L3 = ivp(move(LU), shape_time, [0.0, l, 0.0]).y[:, -1]
@@ -109,7 +114,10 @@ def scipy_construction(somersaults, twists, l, shape_time, scan_points):
     # 2. tau3: the global maximum of E5 over one period
     orbit3 = ivp(rest(REST_DU), 1.1 * T3, L3, dense_output=True).sol
     hl = move(HL)
-    e5 = lambda tau: closed_energy(ivp(hl, shape_time, orbit3(tau)).y[:, -1], UD)
+
+    def e5(tau):
+        return closed_energy(ivp(hl, shape_time, orbit3(tau)).y[:, -1], UD)
+
     grid = T3 * np.arange(scan_points) / scan_points
     values = [e5(t) for t in grid]
     best_tau, best_e5 = 0.0, -math.inf
@@ -124,7 +132,10 @@ def scipy_construction(somersaults, twists, l, shape_time, scan_points):
     # 3. tau5: L_x = 0 at the middle of stage 5
     L5 = ivp(hl, shape_time, orbit3(tau3)).y[:, -1]
     T5 = rigid_period(L5, UD)
-    lx_zero = lambda t, y: y[0]
+
+    def lx_zero(t, y):
+        return y[0]
+
     zeros = ivp(rest(REST_UD), (twists + 1) * T5 / 2, L5, events=lx_zero).t_events[0]
     zeros = zeros[zeros > 0]
 

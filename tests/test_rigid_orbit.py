@@ -61,7 +61,10 @@ def test_period_is_return_time(body):
     # use the crossing of the initial L_x instead, in the same direction).
     x0 = L0[0]
     direction = np.sign(np.cross(L0, Iinv @ L0)[0])
-    event = lambda t, y: y[0] - x0  # noqa: E731
+
+    def event(t, y):
+        return y[0] - x0
+
     event.direction = direction
     sol = solve_ivp(
         lambda t, y: np.cross(y, Iinv @ y), (0, 1.5 * orbit.period), L0, method="DOP853", rtol=1e-13,
