@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 
 PIL = pytest.importorskip("PIL")
-from PIL import Image  # noqa: E402
+from PIL import Image  # noqa: E402 (after pytest.importorskip)
 
-import divecore  # noqa: E402
-from divecore import Stage  # noqa: E402
-from divecore.plots.animation import animate, frame_times, frames  # noqa: E402
+import divecore  # noqa: E402 (after pytest.importorskip)
+from divecore import Stage  # noqa: E402 (after pytest.importorskip)
+from divecore.plots.animation import animate, frame_times, frames  # noqa: E402 (after pytest.importorskip)
 
 SIZE = (96, 96)
 
@@ -138,7 +138,7 @@ def test_bad_arguments(tmp_path, short_stages):
 
 def test_mp4_needs_imageio_ffmpeg(tmp_path, short_stages):
     try:
-        import imageio_ffmpeg  # noqa: F401
+        import imageio_ffmpeg  # noqa: F401 (only whether it imports matters)
     except ImportError:
         with pytest.raises(ImportError, match=r"pip install 'divecore\[video\]'"):
             animate(short_stages, tmp_path / "a.mp4", size=SIZE)

@@ -4,7 +4,7 @@ import pytest
 
 PIL = pytest.importorskip("PIL")
 
-from divecore.cli import main  # noqa: E402
+from divecore.cli import main  # noqa: E402 (after pytest.importorskip)
 
 
 def test_animate_gif_and_html(tmp_path, capsys):

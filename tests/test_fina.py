@@ -83,7 +83,8 @@ def test_fina_code_is_frozen_and_describes_itself():
 @pytest.mark.parametrize(
     "code",
     ["", "   ", "5", "513", "513X", "513XDD", "5513XD", "5 13XD", "513 XD", "513YD", "513XE", "5013D", "5513D",
-     "5103D", "5-13XD", "X13XD", "713XD", "913XD", "0", "513.XD", "51310D", "５13XD", "513XD.", "513\nXD"],
+     "5103D", "5-13XD", "X13XD", "713XD", "913XD", "0", "513.XD", "51310D", "513XD.", "513\nXD",
+     "５13XD"],  # noqa: RUF001 (a fullwidth 5 on purpose: int() and \d take it, a code's digits must be ASCII)
 )
 def test_parse_code_rejects_malformed(code):
     with pytest.raises(ValueError) as info:

@@ -29,7 +29,7 @@ from divecore import kick_model
 
 DATA = pathlib.Path(__file__).resolve().parent / "data"
 sys.path.insert(0, str(DATA))
-import make_kick_model_reference as reference  # noqa: E402
+import make_kick_model_reference as reference  # noqa: E402 (found on the sys.path entry inserted above)
 
 RELATIVE = 1e-12
 ARGMAX = 1e-7
@@ -97,7 +97,7 @@ sys.meta_path.insert(0, NoScipy())
 sys.path.insert(0, {data!r})
 import make_kick_model_reference as reference, divecore
 try:
-    import scipy  # noqa: F401
+    import scipy  # noqa: F401 (only whether it imports matters)
 except ImportError:
     pass
 else:

@@ -113,7 +113,7 @@ def test_bad_input(body):
     with pytest.raises(ValueError, match="finite"):
         divecore.RigidOrbit(Is, [math.nan, L, 0])
     with pytest.raises(ValueError, match="separatrix"):
-        divecore.RigidOrbit(Is, [0, L, 0]).solid_angle  # noqa: B018
+        divecore.RigidOrbit(Is, [0, L, 0]).solid_angle  # noqa: B018 (reading the property is what raises)
 
 
 def test_orbit_by_energy_is_eq_L3orbit(body):

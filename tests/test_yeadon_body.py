@@ -9,9 +9,14 @@ import pytest
 
 yeadon = pytest.importorskip("yeadon")
 
-import divecore  # noqa: E402
-from divecore.body import body_to_dict, combine, resolve_body, validate_body_dict  # noqa: E402
-from divecore.body.yeadon import (  # noqa: E402
+import divecore  # noqa: E402 (after pytest.importorskip)
+from divecore.body import (  # noqa: E402 (after pytest.importorskip)
+    body_to_dict,
+    combine,
+    resolve_body,
+    validate_body_dict,
+)
+from divecore.body.yeadon import (  # noqa: E402 (after pytest.importorskip)
     ARM_SEGMENTS,
     SAMPLE_MEASUREMENTS,
     TRUNK_SEGMENTS,

@@ -35,7 +35,7 @@ def figure(**kwargs: Any):
 def add_3d(fig, *args: Any):
     """A 3-D subplot (registers mplot3d's projection first)."""
     try:
-        import mpl_toolkits.mplot3d  # noqa: F401  (importing it registers the 3-D projection)
+        import mpl_toolkits.mplot3d  # noqa: F401 (importing it registers the 3-D projection)
     except ImportError as error:  # pragma: no cover
         raise _missing(error) from error
     return fig.add_subplot(*args, projection="3d")
