@@ -259,7 +259,7 @@ def _timing_arguments(kick, l, body) -> tuple:
     return resolve_body(body), _checks.choice("kick", kick, TIMING_KICKS), _checks.positive("l", l)
 
 
-def kick_timing_curve(tau3, kick: str = "HU", l: float = 100.0, body: Body | None = None) -> np.ndarray:
+def kick_timing_curve(tau3, kick: str = "HU", l: float = 100.0, body: Body | None = None) -> np.ndarray | np.float64:
     """fig:E5tk: E_5(tau_3), the energy after a kick performed tau_3 into stage 3.
 
     Stage 3 is the DU orbit through R_x(-X) l (eq:L30). kick = "HU": L_5(0; tau_3) = R_x(X) L_3(tau_3)

@@ -236,7 +236,7 @@ def som2twi(l: float = 100.0, body: Body | None = None, samples: int = 2000, **_
     ax.set_ylabel(r"$L_y$ (" + MOMENTUM + ")")
     ax.grid(True, linewidth=0.3)
     handles, labels = ax.get_legend_handles_labels()
-    seen = {}
+    seen: dict[str, object] = {}  # label -> its first handle
     for h, lab in zip(handles, labels):
         seen.setdefault(lab, h)
     ax.legend(seen.values(), seen.keys(), fontsize=7)
