@@ -32,7 +32,7 @@ from scipy.optimize import minimize_scalar
 from scipy.special import ellipk
 
 import divecore
-from bench_scan import A, ATOL, DU, HL, LU, RTOL, UD, closed_energy, closed_omega, closed_rhs
+from bench_scan import ATOL, DU, HL, LU, RTOL, UD, A, closed_energy, closed_omega, closed_rhs
 
 PI = math.pi
 LH = (PI, 0.0, 0.0, PI)  # UD -> DU: left lowered, right raised
@@ -43,7 +43,7 @@ REST_UD = (UD[0], UD[0], UD[1], UD[1])
 
 def closed_block(shape):
     """I_xx, I_yy, I_zz, I_yz of app:components at a fixed shape."""
-    a0, a1, a2, a3, a4, a5, a6, a7 = A
+    a0, a1, a2, a3, a4, a5, a6, _a7 = A
     al, ar = shape
     cl, cr, sl, sr = math.cos(al), math.cos(ar), math.sin(al), math.sin(ar)
     c2p = math.cos(2 * al) + math.cos(2 * ar)
@@ -80,7 +80,8 @@ def augmented_rhs(schedule, tau, l):
         wx, wy, wz = closed_omega(x, yy, z, *shape)
         dx, dy, dz = yy * wz - z * wy, z * wx - x * wz, x * wy - yy * wx
         rho2 = x * x + yy * yy
-        return [dx, dy, dz, (wx * x + wy * yy + wz * z) / l, l * z * (yy * dx - x * dy) / rho2, (x * dy - yy * dx) / rho2]
+        return [dx, dy, dz, (wx * x + wy * yy + wz * z) / l,
+                l * z * (yy * dx - x * dy) / rho2, (x * dy - yy * dx) / rho2]
 
     return f
 
@@ -90,15 +91,21 @@ def run_stages(stages, L, l):
     y = np.array([*L, 0.0, 0.0, 0.0])
     for schedule, duration, moving in stages:
         if duration > 0:
-            r = solve_ivp(augmented_rhs(schedule, duration if moving else 0.0, l), (0, duration), y, rtol=RTOL, atol=ATOL)
+            r = solve_ivp(augmented_rhs(schedule, duration if moving else 0.0, l), (0, duration), y,
+                          rtol=RTOL, atol=ATOL)
             y = r.y[:, -1]
     return y[:3], y[3], y[4], y[5]
 
 
 def scipy_construction(somersaults, twists, l, shape_time, scan_points):
-    move = lambda sch: closed_rhs(sch, shape_time)
-    rest = lambda schedule: closed_rhs(schedule, 0.0)
-    ivp = lambda f, T, y, **kw: solve_ivp(f, (0, T), y, rtol=RTOL, atol=ATOL, **kw)
+    def move(schedule):
+        return closed_rhs(schedule, shape_time)
+
+    def rest(schedule):
+        return closed_rhs(schedule, 0.0)
+
+    def ivp(f, T, y, **kw):
+        return solve_ivp(f, (0, T), y, rtol=RTOL, atol=ATOL, **kw)
 
     # 1. stage 2 and the DU orbit of stage 3
     L3 = ivp(move(LU), shape_time, [0.0, l, 0.0]).y[:, -1]
@@ -107,7 +114,10 @@ def scipy_construction(somersaults, twists, l, shape_time, scan_points):
     # 2. tau3: the global maximum of E5 over one period
     orbit3 = ivp(rest(REST_DU), 1.1 * T3, L3, dense_output=True).sol
     hl = move(HL)
-    e5 = lambda tau: closed_energy(ivp(hl, shape_time, orbit3(tau)).y[:, -1], UD)
+
+    def e5(tau):
+        return closed_energy(ivp(hl, shape_time, orbit3(tau)).y[:, -1], UD)
+
     grid = T3 * np.arange(scan_points) / scan_points
     values = [e5(t) for t in grid]
     best_tau, best_e5 = 0.0, -math.inf
@@ -122,7 +132,10 @@ def scipy_construction(somersaults, twists, l, shape_time, scan_points):
     # 3. tau5: L_x = 0 at the middle of stage 5
     L5 = ivp(hl, shape_time, orbit3(tau3)).y[:, -1]
     T5 = rigid_period(L5, UD)
-    lx_zero = lambda t, y: y[0]
+
+    def lx_zero(t, y):
+        return y[0]
+
     zeros = ivp(rest(REST_UD), (twists + 1) * T5 / 2, L5, events=lx_zero).t_events[0]
     zeros = zeros[zeros > 0]
 
@@ -166,12 +179,13 @@ def main() -> None:
         theirs = scipy_construction(m, n, l, shape_time, args.scan_points)
         best_scipy = min(best_scipy, time.perf_counter() - start)
 
-    print(f"513XD construction ({m} somersaults, {n} twists, l = {l:g}, tau_shape = {shape_time}, rtol = atol = {RTOL:g})")
+    print(f"513XD construction ({m} somersaults, {n} twists, l = {l:g}, tau_shape = {shape_time}, "
+          f"rtol = atol = {RTOL:g})")
     print(f"{'':28s} {'total time (s)':>16s} {'tau1':>12s} {'tau3':>12s} {'tau5':>12s} {'E5':>14s} {'ms':>10s}")
     print(f"{'divecore.build_dive':28s} {ours.total_time:16.10f} {ours.tau1:12.8f} {ours.tau3:12.8f} {ours.tau5:12.8f} "
           f"{ours.energy5:14.6f} {1e3 * best:10.2f}   (best of {args.repeat})")
-    print(f"{'scipy (solve_ivp, rhs (b))':28s} {theirs['total_time']:16.10f} {theirs['tau1']:12.8f} {theirs['tau3']:12.8f} "
-          f"{theirs['tau5']:12.8f} {theirs['energy5']:14.6f} {1e3 * best_scipy:10.2f}   "
+    print(f"{'scipy (solve_ivp, rhs (b))':28s} {theirs['total_time']:16.10f} {theirs['tau1']:12.8f} "
+          f"{theirs['tau3']:12.8f} {theirs['tau5']:12.8f} {theirs['energy5']:14.6f} {1e3 * best_scipy:10.2f}   "
           f"(best of {args.scipy_repeat}, {args.scan_points} scan points)")
     rel = abs(theirs["total_time"] - ours.total_time) / ours.total_time
     print(f"scipy: T3 = {theirs['period3']:.6f} s (divecore {ours.period3:.6f}), T5 = {theirs['period5']:.6f} s "

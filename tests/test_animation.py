@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 
 PIL = pytest.importorskip("PIL")
-from PIL import Image  # noqa: E402
+from PIL import Image  # noqa: E402 (after pytest.importorskip)
 
-import divecore  # noqa: E402
-from divecore import Stage  # noqa: E402
-from divecore.plots.animation import animate, frame_times, frames  # noqa: E402
+import divecore  # noqa: E402 (after pytest.importorskip)
+from divecore import Stage  # noqa: E402 (after pytest.importorskip)
+from divecore.plots.animation import animate, frame_times, frames  # noqa: E402 (after pytest.importorskip)
 
 SIZE = (96, 96)
 
@@ -68,7 +68,7 @@ def test_frames_not_blank_and_differ(short_stages):
     # the diver itself moves, not only the clock: compare the lower half (no text there)
     lower = [a[SIZE[1] // 2:] for a in arrays]
     assert np.abs(lower[0] - lower[-1]).sum() > 0
-    assert [f.code for f in fr][0] == "UU" and fr[-1].code == "DU"
+    assert fr[0].code == "UU" and fr[-1].code == "DU"
 
 
 def test_running_counts_end_at_the_dive(dive):
@@ -100,7 +100,7 @@ def _html(tmp_path, stages):
 
 
 def test_html_self_contained(tmp_path, short_stages):
-    path, text = _html(tmp_path, short_stages)
+    _path, text = _html(tmp_path, short_stages)
     n = math.ceil(sum(s.duration for s in short_stages) * 10)
     assert "http" not in text and "//cdn" not in text and "src=\"/" not in text
     assert len(re.findall(r"data:image/png;base64,", text)) == n + 1  # n frames and the first shown
@@ -138,7 +138,7 @@ def test_bad_arguments(tmp_path, short_stages):
 
 def test_mp4_needs_imageio_ffmpeg(tmp_path, short_stages):
     try:
-        import imageio_ffmpeg  # noqa: F401
+        import imageio_ffmpeg  # noqa: F401 (only whether it imports matters)
     except ImportError:
         with pytest.raises(ImportError, match=r"pip install 'divecore\[video\]'"):
             animate(short_stages, tmp_path / "a.mp4", size=SIZE)

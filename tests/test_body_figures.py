@@ -9,10 +9,10 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-import divecore  # noqa: E402
-from divecore import plots  # noqa: E402
-from divecore.body import geometry  # noqa: E402
-from divecore.plots import body as body_plots  # noqa: E402
+import divecore
+from divecore import plots
+from divecore.body import geometry
+from divecore.plots import body as body_plots
 
 PI = math.pi
 SHAPES = {"UU": (PI, PI), "DU": (0.0, PI), "UD": (PI, 0.0), "DD": (0.0, 0.0)}
@@ -52,7 +52,8 @@ def _poses(name, data):
 
 
 def test_registry():
-    drawn = [body_plots.model, body_plots.equilibria, body_plots.fastkicks, body_plots.five_stage, body_plots.nine_stage]
+    drawn = [body_plots.model, body_plots.equilibria, body_plots.fastkicks, body_plots.five_stage,
+             body_plots.nine_stage]
     assert [plots.FIGURES[name].draw for name in BODY_FIGURES] == drawn
 
 
@@ -111,7 +112,7 @@ def test_front_view_ellipses_are_at_the_centres(figs, body):
 def test_semi_axes_reproduce_the_moments(body):
     for s in body.segments:
         a = geometry.semi_axes(s)
-        I = s.mass / 5.0 * np.array([a[1] ** 2 + a[2] ** 2, a[0] ** 2 + a[2] ** 2, a[0] ** 2 + a[1] ** 2])  # noqa: E741
+        I = s.mass / 5.0 * np.array([a[1] ** 2 + a[2] ** 2, a[0] ** 2 + a[2] ** 2, a[0] ** 2 + a[1] ** 2])
         np.testing.assert_allclose(I, np.diag(s.inertia), rtol=1e-12)
 
 
@@ -122,7 +123,7 @@ def test_model_arrows(figs):
         np.testing.assert_array_equal(start, 0.0)
         np.testing.assert_allclose(start + vector, C, atol=0)
     ends = {}
-    for start, vector, child, side in data["joint_arrows"]:
+    for start, vector, child, _side in data["joint_arrows"]:
         ends.setdefault(child, []).append(start + vector)
     assert sorted(ends) == [1, 2]
     for a, b in ends.values():
@@ -140,7 +141,7 @@ def test_equilibria_axes(figs, body):
     assert data["moments"][0] > data["moments"][1] > data["moments"][2]
     # another shape: the axes are the eigenvectors of I
     d = body_plots.equilibria("DU").divecore_data
-    I = body.inertia(0.0, PI)  # noqa: E741
+    I = body.inertia(0.0, PI)
     for e, Jk in zip(d["axes"], d["moments"]):
         np.testing.assert_allclose(I @ e, Jk * e, atol=1e-12)
 
@@ -235,7 +236,7 @@ def test_three_level_body_is_drawn_composed_along_the_tree(arm_chain):
 def test_three_level_body_in_every_drawing(arm_chain, shape):
     data = body_plots.model(shape, body=arm_chain).divecore_data
     _assert_joints_hold(data["pose"])
-    for start, vector, child, side in data["joint_arrows"]:
+    for start, vector, child, _side in data["joint_arrows"]:
         joint = data["pose"]["joints"][child - 1]["from_self"]
         np.testing.assert_allclose(start + vector, joint, rtol=0, atol=1e-12)
     _assert_joints_hold(body_plots.equilibria(shape, body=arm_chain).divecore_data["pose"])

@@ -109,7 +109,7 @@ def test_final_rest_at_equilibrium():
 
 
 def test_9stage_entries(nine, body):
-    s1, s3, s5, s7, s9 = nine
+    _s1, s3, s5, s7, _s9 = nine
     assert [r["shape"] for r in nine] == ["UU", "DU", "UD", "DU", "UU"]
     assert s5["energy"] / L**2 == pytest.approx(0.1835, rel=PAPER)  # tab:9stage E_5 = 0.1835 l^2
     assert s5["period"] * L == pytest.approx(11.3854, rel=PAPER)  # T_5 = 11.3854 / l
@@ -196,7 +196,7 @@ def test_infeasible_dive_message():
     assert msg.startswith("5 twists is the most this 5-stage dive allows with 1.5 somersaults: with 6")
     c = km.five_stage_coefficients()
     assert f"tau_1 = {(c['tau1_m'] * 1.5 - c['tau1_n'] * 6) / L:.2g} s" in msg
-    with pytest.raises(ValueError, match="12 twists is the most this 9-stage dive allows with 1.5 somersaults"):
+    with pytest.raises(ValueError, match=r"12 twists is the most this 9-stage dive allows with 1\.5 somersaults"):
         km.nine_stage(1.5, 13)
     with pytest.raises(ValueError, match="too few for any twist"):
         km.five_stage(0.1, 1)

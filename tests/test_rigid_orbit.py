@@ -61,7 +61,10 @@ def test_period_is_return_time(body):
     # use the crossing of the initial L_x instead, in the same direction).
     x0 = L0[0]
     direction = np.sign(np.cross(L0, Iinv @ L0)[0])
-    event = lambda t, y: y[0] - x0  # noqa: E731
+
+    def event(t, y):
+        return y[0] - x0
+
     event.direction = direction
     sol = solve_ivp(
         lambda t, y: np.cross(y, Iinv @ y), (0, 1.5 * orbit.period), L0, method="DOP853", rtol=1e-13,
@@ -79,7 +82,7 @@ def test_solid_angle_against_area_integral(body):
         R = orbit.principal_rotation
         J = orbit.principal_moments
 
-        def integrand(t):
+        def integrand(t, R=R, orbit=orbit, J=J):  # this case's orbit, bound now
             Lp = R.T @ orbit(t)
             dL = np.cross(Lp, Lp / J)
             return -Lp[2] * (Lp[0] * dL[1] - Lp[1] * dL[0]) / (Lp[0] ** 2 + Lp[1] ** 2) / L
@@ -110,7 +113,7 @@ def test_bad_input(body):
     with pytest.raises(ValueError, match="finite"):
         divecore.RigidOrbit(Is, [math.nan, L, 0])
     with pytest.raises(ValueError, match="separatrix"):
-        divecore.RigidOrbit(Is, [0, L, 0]).solid_angle  # noqa: B018
+        divecore.RigidOrbit(Is, [0, L, 0]).solid_angle  # noqa: B018 (reading the property is what raises)
 
 
 def test_orbit_by_energy_is_eq_L3orbit(body):

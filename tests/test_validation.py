@@ -55,7 +55,8 @@ CASES = [
     ("n", lambda: divecore.ellippi(1.0, 0.5), ValueError, ["ellippi", "n = 1", "(-inf, 1)"]),
     ("n", lambda: divecore.ellippi([0.5, 3.0], 0.5), ValueError, ["n = 3", "(-inf, 1)"]),
     # energies outside [l^2 / 2 J_x, l^2 / 2 J_z], a zero momentum
-    ("energy", lambda: divecore.period(I_UU, 1e9, 100), ValueError, ["energy = 1000000000", "[l^2/(2 J_x), l^2/(2 J_z)]"]),
+    ("energy", lambda: divecore.period(I_UU, 1e9, 100), ValueError,
+     ["energy = 1000000000", "[l^2/(2 J_x), l^2/(2 J_z)]"]),
     ("energy", lambda: divecore.solid_angle(I_UU, 1.0, 100), ValueError, ["energy = 1", "outside"]),
     ("energy", lambda: RigidOrbit.from_energy(I_UU, 1e5, 100), ValueError, ["from_energy", "energy = 100000"]),
     ("energy", lambda: divecore.period(I_UU, 300, 0), ValueError, ["l = 0", "(0, inf)"]),
@@ -74,7 +75,8 @@ CASES = [
     ("time", lambda: divecore.trajectory([DU], times=[-1.0]), ValueError, ["times = -1", "[0, inf)"]),
     ("time", lambda: divecore.trajectory([DU], times=[0.05, 0.01]), ValueError, ["times[1] = 0.01", "ascending"]),
     ("time", lambda: divecore.trajectory([DU], times=[5.0]), ValueError, ["past the end"]),
-    ("time", lambda: divecore.kick_timing_energies([0, 100, 0], "DU", [-1.0], "HL"), ValueError, ["tau = -1", "[0, inf)"]),
+    ("time", lambda: divecore.kick_timing_energies([0, 100, 0], "DU", [-1.0], "HL"), ValueError,
+     ["tau = -1", "[0, inf)"]),
     ("time", lambda: divecore.scan([DU, HL], ("shape_time", [0.0])), ValueError, ["values = 0", "(0, inf)"]),
     # shapes outside [0, pi] (or the body's ranges)
     ("shape", lambda: B.inertia(4.0, 0.0), ValueError, ["shape[0] (alpha_l) = 4", "[0, 3.141592653589793]"]),
@@ -83,8 +85,10 @@ CASES = [
     ("shape", lambda: B.momentum_shift(7.0, 0.0, 1.0, 0.0), ValueError, ["alpha_l", "= 7"]),
     ("shape", lambda: B.tilt_between([4.0, 0.0], [0.0, 0.0]), ValueError, ["tilt", "start[0] (alpha_l) = 4"]),
     ("shape", lambda: divecore.abduction_inertia(B, 4.0, 0.0), ValueError, ["alpha_l = 4", "[0, 3.14"]),
-    ("shape", lambda: divecore.run([Stage.rest_at([4.0, 0.0], 1.0)]), ValueError, ["stage 'rest' start shape[0]", "= 4"]),
-    ("shape", lambda: divecore.run([Stage.rest_at([0.0, 0.0, 0.0], 1.0)]), ValueError, ["3 coordinates, the body has 2"]),
+    ("shape", lambda: divecore.run([Stage.rest_at([4.0, 0.0], 1.0)]), ValueError,
+     ["stage 'rest' start shape[0]", "= 4"]),
+    ("shape", lambda: divecore.run([Stage.rest_at([0.0, 0.0, 0.0], 1.0)]), ValueError,
+     ["3 coordinates, the body has 2"]),
     ("shape", lambda: divecore.run([Stage.rest("UU", 1), Stage.rest("DD", 1)]), ValueError,
      ["stage 1 ('DD') starts in shape (0, 0)", "insert a move or a kick"]),
     # masses, tensors of inertia
@@ -114,7 +118,8 @@ CASES = [
     ("code", lambda: divecore.dive_from_code("513XZ"), ValueError, ["'513XZ'", "position A-D"]),
     ("code", lambda: divecore.build_dive(mechanism="seven-stage"), ValueError, ["'seven-stage'", "nine-stage"]),
     # array arguments whose shapes do not broadcast
-    ("broadcast", lambda: divecore.ellipj([1, 2, 3], [0.1, 0.2]), ValueError, ["ellipj", "u (3,), m (2,)", "broadcast"]),
+    ("broadcast", lambda: divecore.ellipj([1, 2, 3], [0.1, 0.2]), ValueError,
+     ["ellipj", "u (3,), m (2,)", "broadcast"]),
     ("broadcast", lambda: B.inertia([0, 1, 2], [0, 1]), ValueError, ["alpha_l (3,), alpha_r (2,)"]),
     ("broadcast", lambda: divecore.period(I_UU, [300, 400, 500], [100, 90]), ValueError, ["energy (3,), l (2,)"]),
     ("broadcast", lambda: divecore.run([DU], [0, 100]), ValueError, ["L0 must have shape (3,)", "(2,)"]),
@@ -130,7 +135,8 @@ CASES = [
     ("scan", lambda: divecore.scan_e5([]), ValueError, ["non-empty", "(0,)"]),
     ("scan", lambda: divecore.scan([DU, HL], ("duration", 0, [])), ValueError, ["non-empty"]),
     ("scan", lambda: divecore.scan([], ("duration", 0, [0.1])), ValueError, ["stages is empty"]),
-    ("scan", lambda: divecore.scan([DU, HL], ("duration", 0, [0.1]), threads=-1), ValueError, ["threads = -1", "[1, 4096]"]),
+    ("scan", lambda: divecore.scan([DU, HL], ("duration", 0, [0.1]), threads=-1), ValueError,
+     ["threads = -1", "[1, 4096]"]),
     ("scan", lambda: divecore.scan([DU, HL], ("duration", 0, [0.1]), chunk=0), ValueError, ["chunk = 0", "[1,"]),
     ("scan", lambda: divecore.scan([DU, HL], ("duration", 5, [0.1])), ValueError, ["stage index 5", "[0, 2)"]),
     ("scan", lambda: divecore.scan([DU, Stage.kick("HL")], ("duration", 1, [0.1])), ValueError,
@@ -170,7 +176,8 @@ CASES = [
      ["combine", "overflows"]),
     ("type", lambda: divecore.frohlich_from_parts(leg_offset=1j), TypeError, ["leg_offset must be a real number"]),
     ("type", lambda: divecore.body_to_dict(None), TypeError, ["body must be a divecore.Body", "NoneType"]),
-    ("type", lambda: divecore.plots.animation.frame_times(True), TypeError, ["total_time must be a real number", "bool"]),
+    ("type", lambda: divecore.plots.animation.frame_times(True), TypeError,
+     ["total_time must be a real number", "bool"]),
     ("time", lambda: divecore.plots.animation.frame_times(1.0, fps=-1), ValueError, ["fps = -1.0 is outside (0, inf)"]),
     ("type", lambda: divecore.save_body(B, "b.json", name=3), TypeError, ["name must be a string", "int"]),
 ]
@@ -215,7 +222,7 @@ def test_ranges_widen_what_a_body_accepts(tmp_path):
     with pytest.raises(ValueError, match="ranges: unknown coordinate 'alpha_x'"):
         divecore.body_from_dict(d)
     d["ranges"] = {"alpha_l": [1, 0]}
-    with pytest.raises(ValueError, match="ranges.alpha_l: lower = 1 must be below upper = 0"):
+    with pytest.raises(ValueError, match=r"ranges\.alpha_l: lower = 1 must be below upper = 0"):
         divecore.body_from_dict(d)
     import pickle
 

@@ -9,9 +9,14 @@ import pytest
 
 yeadon = pytest.importorskip("yeadon")
 
-import divecore  # noqa: E402
-from divecore.body import body_to_dict, combine, resolve_body, validate_body_dict  # noqa: E402
-from divecore.body.yeadon import (  # noqa: E402
+import divecore  # noqa: E402 (after pytest.importorskip)
+from divecore.body import (  # noqa: E402 (after pytest.importorskip)
+    body_to_dict,
+    combine,
+    resolve_body,
+    validate_body_dict,
+)
+from divecore.body.yeadon import (  # noqa: E402 (after pytest.importorskip)
     ARM_SEGMENTS,
     SAMPLE_MEASUREMENTS,
     TRUNK_SEGMENTS,
@@ -119,7 +124,8 @@ def test_posed_inertia_against_rotated_default_segments(body, human, shape):
     """R I R^T and rotated centres about the shoulders, computed here from yeadon's default data."""
     al, ar = shape
     seg = default_segments(human)
-    shoulders = {"left_arm": P @ np.asarray(human.A1.pos).reshape(3), "right_arm": P @ np.asarray(human.B1.pos).reshape(3)}
+    shoulders = {"left_arm": P @ np.asarray(human.A1.pos).reshape(3),
+                 "right_arm": P @ np.asarray(human.B1.pos).reshape(3)}
     rots = {"left_arm": rx(al), "right_arm": rx(-ar)}
     parts = [seg[k] for k in TRUNK_SEGMENTS]
     for arm, keys in ARM_SEGMENTS.items():

@@ -17,8 +17,9 @@ orientation: a point x of segment i is at R(q(t)) (C_i + R_i x). The centre of m
 centre of the picture (the model has no translation). The ellipsoids are meshed, projected
 orthographically onto a fixed viewing plane (seen from the athlete's left at take-off, slightly from
 the front and above, so the somersault turns in the picture plane), hidden faces dropped, the rest
-painted far to near (segment by segment, by the depth of their centres) and shaded by the cosine between their normal and a light fixed to the viewer;
-the trunk's back (local x < 0) is darker than its front, which makes the twist visible.
+painted far to near (segment by segment, by the depth of their centres) and shaded by the cosine
+between their normal and a light fixed to the viewer; the trunk's back (local x < 0) is darker than
+its front, which makes the twist visible.
 
 Running counts: the trajectory's own running integrals (`divecore.Trajectory`): the somersault is
 Cabrera's, (dynamic phase - area / l^2) / 2 pi (eq:cab), the twist the winding of L about the body
@@ -111,8 +112,9 @@ def frame_times(total_time: float, fps: float = 25, speed: float = 1.0) -> np.nd
     speed = _checks.positive("speed", speed)
     exact = total * fps / speed
     if not exact <= MAX_FRAMES:
-        raise ValueError(f"the animation would have {exact:.3g} frames (total_time * fps / speed = {total:g} * {fps:g} / "
-                         f"{speed:g}); at most {MAX_FRAMES}: lower fps or raise speed")
+        raise ValueError(f"the animation would have {exact:.3g} frames "
+                         f"(total_time * fps / speed = {total:g} * {fps:g} / {speed:g}); "
+                         f"at most {MAX_FRAMES}: lower fps or raise speed")
     n = max(2, math.ceil(exact - 1e-9))
     # With n = 2 the frame interval speed / fps may exceed the dive (or overflow): only 0 and T.
     t = np.append(np.arange(n - 1, dtype=float) * (speed / fps) if n > 2 else [0.0], total)
@@ -143,7 +145,7 @@ def _total_time(source) -> float:
     return float(sum(s.duration for s in source))
 
 
-def _motion(source, times: np.ndarray, body: Body | None, l: float | None) -> _Motion:  # noqa: E741
+def _motion(source, times: np.ndarray, body: Body | None, l: float | None) -> _Motion:
     """The state at the frame times of a DiveResult, a sequence of Stage or a Trajectory; the running
     counts are the trajectory's own integrals (Cabrera's somersault and the winding of L)."""
     from ..dynamics import trajectory
@@ -152,7 +154,7 @@ def _motion(source, times: np.ndarray, body: Body | None, l: float | None) -> _M
         return _from_trajectory(source, times)
     name = getattr(source, "name", None) or ""
     if l is None:
-        l = float(getattr(source, "l", 100.0))  # noqa: E741
+        l = float(getattr(source, "l", 100.0))
     stages = list(source.stages if hasattr(source, "stages") else source)
     if not stages:
         raise ValueError("dive_or_stages has no stages")
@@ -296,7 +298,7 @@ class _Renderer:
 
 
 def frames(dive_or_stages, fps: float = 25, speed: float = 1.0, size=(480, 480), *,
-           body: Body | None = None, l: float | None = None) -> Iterator[Frame]:  # noqa: E741
+           body: Body | None = None, l: float | None = None) -> Iterator[Frame]:
     """The frames of the animation of `dive_or_stages` (a DiveResult, a sequence of Stage, or a
     Trajectory) as `Frame` (time, image, stage, code, somersaults, twists); see the module's
     docstring for what is drawn and when. `body` (default Frohlich's) must be the body the dive was
@@ -318,7 +320,7 @@ def frames(dive_or_stages, fps: float = 25, speed: float = 1.0, size=(480, 480),
 
 
 def animate(dive_or_stages, out, *, fps: float = 25, speed: float = 1.0, size=(480, 480),
-            body: Body | None = None, l: float | None = None) -> str:  # noqa: E741
+            body: Body | None = None, l: float | None = None) -> str:
     """Write the animation of `dive_or_stages` to `out` (.gif, .mp4 or .html, by suffix) and return
     its path. Real time for speed = 1; speed < 1 slows it down (the file lasts total_time / speed)."""
     suffix = _suffix(out)
@@ -388,7 +390,10 @@ img{{display:block;border:1px solid #ccc}}#controls{{margin-top:.4em}}#slider{{w
     slider.value = k;
     counter.textContent = "frame " + (k + 1) + " / " + frames.length;
   }}
-  function play() {{ if (timer === null) {{ timer = setInterval(function () {{ show(k + 1); }}, 1000 / fps); }} button.textContent = "Pause"; }}
+  function play() {{
+    if (timer === null) {{ timer = setInterval(function () {{ show(k + 1); }}, 1000 / fps); }}
+    button.textContent = "Pause";
+  }}
   function pause() {{ if (timer !== null) {{ clearInterval(timer); timer = null; }} button.textContent = "Play"; }}
   button.addEventListener("click", function () {{ if (timer === null) {{ play(); }} else {{ pause(); }} }});
   slider.addEventListener("input", function () {{ pause(); show(parseInt(slider.value, 10)); }});

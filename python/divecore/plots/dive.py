@@ -19,11 +19,11 @@ __all__ = ["E5slow", "E7slow", "Lqfullcurve", "Lsphereall", "areas"]
 
 
 @functools.lru_cache(maxsize=16)
-def _cached_dive(somersaults: float, twists: int, l: float, shape_time: float):  # noqa: E741
+def _cached_dive(somersaults: float, twists: int, l: float, shape_time: float):
     return build_dive(somersaults, twists, l=l, shape_time=shape_time)
 
 
-def _dive(dive=None, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None):  # noqa: E741
+def _dive(dive=None, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None):
     if dive is not None:
         return dive
     if body is not None:
@@ -47,7 +47,7 @@ def _need_nine(dive, figure: str):
                          f"{dive.mechanism} mechanism")
 
 
-def E5slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,  # noqa: E741
+def E5slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,
            samples: int = 241, **_ignored):
     """fig:E5slow: realistic E_5(tau_3) over one period T_3 (DU rest from L_3(0), then the HL move).
 
@@ -64,7 +64,8 @@ def E5slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, bo
     fig = figure(figsize=(6.4, 4.4), layout="constrained")
     ax = fig.add_subplot()
     ax.plot(taus, E, color="C0", label=r"$E_5(\tau_3)$ (DU rest, then HL move)")
-    ax.axvline(tau3, color="k", linestyle="--", linewidth=1.0, label=rf"$\tau_3$ = {tau3:.4f} s = {tau3 / T3:.4f} $T_3$")
+    ax.axvline(tau3, color="k", linestyle="--", linewidth=1.0,
+               label=rf"$\tau_3$ = {tau3:.4f} s = {tau3 / T3:.4f} $T_3$")
     ax.plot([tau3], [dive.energy5], "o", color="C3", label=rf"maximum $E_5$ = {dive.energy5:.2f} J")
     ax.set_xlim(0.0, T3)
     ax.set_xlabel(r"time in stage 3, $\tau_3$ (s)")
@@ -76,7 +77,7 @@ def E5slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, bo
     return fig
 
 
-def E7slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,  # noqa: E741
+def E7slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,
            samples: int = 241, **_ignored):
     """fig:E7slow: realistic E_7(tau_5) over one period T_5 (UD rest from L_5(0), then the LH move).
 
@@ -105,8 +106,8 @@ def E7slow(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, bo
     ax.set_ylabel(r"energy of stage 7, $E_7$ (J)")
     top = ax.secondary_xaxis("top", functions=(lambda t: t / T5, lambda u: u * T5))
     top.set_xlabel(r"$\tau_5 / T_5$")
-    ax.set_title("fig:E7slow  " + _describe(dive) + f"\n" + rf"$\tau_5$ = ({dive.whole_periods5} + {frac / T5:.4f}) $T_5$",
-                 fontsize=9)
+    ax.set_title("fig:E7slow  " + _describe(dive) + "\n"
+                 + rf"$\tau_5$ = ({dive.whole_periods5} + {frac / T5:.4f}) $T_5$", fontsize=9)
     ax.legend(fontsize=8)
     return fig
 
@@ -121,7 +122,7 @@ def _stage_marks(ax, stages, bounds, labels=True):
             ax.text(mid, 1.01, f"{k + 1}\n{s.code}", transform=trans, ha="center", va="bottom", fontsize=6)
 
 
-def Lqfullcurve(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,  # noqa: E741
+def Lqfullcurve(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,
                 samples: int = 2000, **_ignored):
     """fig:Lqfullcurve: L(t) (body frame) and the orientation quaternion q(t) against time, with the
     stage boundaries dashed. Top axes lines [0..2] L_x, L_y, L_z; bottom axes lines [0..3] q_0..q_3,
@@ -155,7 +156,7 @@ def _dive_path(dive, samples, body):
     return path, bounds
 
 
-def Lsphereall(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,  # noqa: E741
+def Lsphereall(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,
                samples: int = 3000, **_ignored):
     """fig:Lsphereall: the dive's L(t) on the L-sphere (left, 3-D) and its Mercator projection (right):
     longitude atan2(L_y, L_x) with the mod 2 pi removed against latitude asin(L_z / l), the stage
@@ -195,7 +196,7 @@ def Lsphereall(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25
     return fig
 
 
-def areas(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,  # noqa: E741
+def areas(dive=None, *, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=None,
           samples: int = 3000, **_ignored):
     """fig:areas: the stage areas A_i (kg^2 m^4/s^2, the integral of F(L) . dL; A_i / l^2 on the right
     axis) as bars labelled with their values (left), and the Mercator panels of the moving and twisting

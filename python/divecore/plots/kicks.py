@@ -9,8 +9,8 @@ import numpy as np
 
 from .. import _core, kick_model
 from .._core import Body, RigidOrbit
-from ..body.geometry import rest_shape
 from ..body import resolve_body
+from ..body.geometry import rest_shape
 from ..dynamics import run, trajectory
 from ._common import COLORS, MOMENTUM, add_3d, check_samples, figure
 from .sphere import mercator, mercator_axes, orbit_points, sphere
@@ -27,7 +27,7 @@ def _kick_model(l, body):
     return body, X, Y, ly
 
 
-def E5tk(l: float = 100.0, kicks=("HU", "HL"), samples: int = 801, periods: float = 1.0,  # noqa: E741
+def E5tk(l: float = 100.0, kicks=("HU", "HL"), samples: int = 801, periods: float = 1.0,
          body: Body | None = None, **_ignored):
     """fig:E5tk: E_5 against tau_3 in the kick model (LU kick, DU rest for tau_3, then the `kicks`).
 
@@ -78,7 +78,7 @@ def E5tk(l: float = 100.0, kicks=("HU", "HL"), samples: int = 801, periods: floa
     return fig
 
 
-def L3kick(l: float = 100.0, kick: str = "HU", body: Body | None = None, samples: int = 400,  # noqa: E741
+def L3kick(l: float = 100.0, kick: str = "HU", body: Body | None = None, samples: int = 400,
            **_ignored):
     """fig:L3kick: the orbit L_3(t) (black) and the family L_5(0; tau_3) = R_x(Theta) L_3(tau_3) of the
     `kick` (HU: Theta = X; blue dashed) on the L-sphere (left) and in the Mercator projection (right),
@@ -124,7 +124,7 @@ def _kick_path(stages, l, body, samples):
     return summary, rests, kicks
 
 
-def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,  # noqa: E741
+def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,
                   body: Body | None = None, samples: int = 2000, **_ignored):
     """fig:9stagekick: the 9-stage kick-model dive (tab:9stage) on the L-sphere and in the Mercator
     projection: LU takes the equilibrium l to the upper loop (DU), HL to the lower, faster loop (UD),
@@ -142,18 +142,19 @@ def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,  
     last = 0.0
     for n, (P, code) in enumerate(rests):
         lon, lat = mercator(P)
-        ax3.plot(P[:, 0], P[:, 1], P[:, 2], color=colors.get(code, "C4"), linewidth=1.4, marker="o" if len(P) == 1 else None)
+        ax3.plot(P[:, 0], P[:, 1], P[:, 2], color=colors.get(code, "C4"), linewidth=1.4,
+                 marker="o" if len(P) == 1 else None)
         # continue the longitude from the previous stage (mod 2 pi removed along the whole dive)
         if n > 0:
             lon = lon + 2 * PI * np.round((last - lon[0]) / (2 * PI))
         ax.plot(lon, lat, color=colors.get(code, "C4"), linewidth=1.4, marker="o" if len(P) == 1 else None,
                 label=f"stage {2 * n + 1} {code}")
         last = lon[-1]
-    for before, after, code in kicks:
+    for before, after, _code in kicks:
         ax3.plot(*np.stack([before, after]).T, color="k", linestyle="--", linewidth=0.9)
     # the kicks in the Mercator panel, between the stages they join
     lines = list(ax.lines)
-    for k, (before, after, code) in enumerate(kicks):
+    for k, (_before, _after, code) in enumerate(kicks):
         a, b = lines[k], lines[k + 1]
         ax.plot([a.get_xdata()[-1], b.get_xdata()[0]], [a.get_ydata()[-1], b.get_ydata()[0]], color="k",
                 linestyle="--", linewidth=0.9)
@@ -171,13 +172,13 @@ def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,  
     return fig
 
 
-def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, **_ignored):  # noqa: E741
+def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, **_ignored):
     """fig:twistorbit (sec:som2twi), projected on the L_x L_y plane: [0] the orbit L_7(t) (blue, DU),
     [1] the orbit L_R(t) (red, UD) through L_R = R_x(X) l_t, [2] the family L_9(0; tau_7) =
     R_x(Y) L_7(tau_7) (red dashed), [3] the HL kick L_7(tau_7) -> L_R, [4] the UH kick L_R -> l_t,
     [5] l_t = (0, 0, -l)."""
     samples = check_samples(samples)
-    body, X, Y, ly = _kick_model(l, body)
+    body, _X, Y, _ly = _kick_model(l, body)
     table = kick_model.som2twi(l, body)
     stages = kick_model.som2twi_sequence(l, body)
     summary = run(stages, l=l, body=resolve_body(body))
@@ -192,7 +193,8 @@ def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, *
     ax = fig.add_subplot()
     ax.plot(P7[:, 0], P7[:, 1], color="C0", label=r"$\mathbf{L}_7(t)$ (DU)")
     ax.plot(PR[:, 0], PR[:, 1], color="C3", label=r"$\mathbf{L}_R(t)$ (UD)")
-    ax.plot(F[:, 0], F[:, 1], color="C3", linestyle="--", label=r"$\mathbf{L}_9(0;\tau_7) = R_x(\mathcal{Y})\mathbf{L}_7(\tau_7)$")
+    ax.plot(F[:, 0], F[:, 1], color="C3", linestyle="--",
+            label=r"$\mathbf{L}_9(0;\tau_7) = R_x(\mathcal{Y})\mathbf{L}_7(\tau_7)$")
     ax.plot([before[0], after[0]], [before[1], after[1]], color="k", linewidth=1.4, label="HL kick")
     ax.plot([LR[0], lt[0]], [LR[1], lt[1]], color="k", linewidth=1.4, linestyle="-.", label="UH kick to $l_t$")
     ax.plot([lt[0]], [lt[1]], "o", color="k", label=r"$\mathbf{l}_t = (0, 0, -l)$")
@@ -205,13 +207,13 @@ def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, *
     return fig
 
 
-def som2twi(l: float = 100.0, body: Body | None = None, samples: int = 2000, **_ignored):  # noqa: E741
+def som2twi(l: float = 100.0, body: Body | None = None, samples: int = 2000, **_ignored):
     """fig:som2twi: the pure somersault to pure twist sequence (tab:som2twi) on the L-sphere projected
     onto the L_x L_y plane. Lines: [0..] each stage with time (rests), then the kicks (dashed), then
     the start l and the end l_t."""
     samples = check_samples(samples)
     stages = kick_model.som2twi_sequence(l, body)
-    summary, rests, kicks = _kick_path(stages, l, body, samples)
+    _summary, rests, kicks = _kick_path(stages, l, body, samples)
     fig = figure(figsize=(6.4, 6.0), layout="constrained")
     ax = fig.add_subplot()
     colors = {"UU": "k", "DU": "C3", "UD": "C0"}
@@ -234,7 +236,7 @@ def som2twi(l: float = 100.0, body: Body | None = None, samples: int = 2000, **_
     ax.set_ylabel(r"$L_y$ (" + MOMENTUM + ")")
     ax.grid(True, linewidth=0.3)
     handles, labels = ax.get_legend_handles_labels()
-    seen = {}
+    seen: dict[str, object] = {}  # label -> its first handle
     for h, lab in zip(handles, labels):
         seen.setdefault(lab, h)
     ax.legend(seen.values(), seen.keys(), fontsize=7)
