@@ -140,9 +140,10 @@ def test_the_cpp_example_compiles_and_runs(tmp_path):
     version = tmp_path / "include" / "divecore"
     version.mkdir(parents=True)
     # the configured version header that CMake writes; its contents do not matter here
-    (version / "version.hpp").write_text('#pragma once\nnamespace divecore { inline const char* version() { return "0"; } }\n')
-    source.write_text("\n".join([*includes, "#include <iostream>", "int main() {", *body,
-                                 '  std::cout << T << " " << nine.stages.size() << std::endl;', "}"]) + "\n")
+    stub = '#pragma once\nnamespace divecore { inline const char* version() { return "0"; } }\n'
+    (version / "version.hpp").write_text(stub)
+    report = '  std::cout << T << " " << nine.stages.size() << std::endl;'
+    source.write_text("\n".join([*includes, "#include <iostream>", "int main() {", *body, report, "}"]) + "\n")
     exe = tmp_path / "readme"
     build = subprocess.run([compiler, "-std=c++17", "-O0", f"-I{ROOT / 'cpp' / 'include'}", f"-I{tmp_path / 'include'}",
                             f"-I{eigen}", str(source), "-o", str(exe), "-pthread"], capture_output=True, text=True,

@@ -70,7 +70,8 @@ def test_the_files_the_conventions_name_exist():
     package = ROOT / "python" / "divecore"
     assert headers and modules and folders
     assert sorted(h for h in headers if not (include / h).is_file()) == []
-    python_files = {p.name for p in package.rglob("*.py")} | {p.relative_to(package).as_posix() for p in package.rglob("*.py")}
+    sources = list(package.rglob("*.py"))
+    python_files = {p.name for p in sources} | {p.relative_to(package).as_posix() for p in sources}
     assert sorted(m for m in modules if m not in python_files) == []
     assert sorted(f for f in folders if not (package / f).is_dir()) == []
     # and every header of the library is on the map
