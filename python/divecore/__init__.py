@@ -36,6 +36,7 @@ from ._core import (
     somersault_angle,
 )
 from .body import (
+    BodyLike,
     Cuboid,
     Cylinder,
     Sphere,
@@ -60,6 +61,7 @@ from .tables import Column, Table
 
 __all__ = [
     "Body",
+    "BodyLike",
     "Column",
     "Cuboid",
     "Cylinder",

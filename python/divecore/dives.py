@@ -9,8 +9,8 @@ import numbers
 from typing import Any
 
 from . import _checks, _core
-from ._core import Body, DiveImpossible
-from .body import resolve_body
+from ._core import DiveImpossible
+from .body import BodyLike, resolve_body
 from .tables import Column, Table
 
 __all__ = ["DiveImpossible", "DiveResult", "build_dive", "kick_timing_energies"]
@@ -210,7 +210,7 @@ def build_dive(
     l: float = 100.0,
     shape_time: float = 0.25,
     *,
-    body: Body | None = None,
+    body: BodyLike = None,
     profile: str = "cubic",
     rtol: float = 1e-10,
     atol: float = 1e-10,
@@ -239,7 +239,7 @@ def build_dive(
     return DiveResult(_core._build_dive(*arguments), name)
 
 
-def kick_timing_energies(L0, rest: str, taus, move: str, shape_time: float = 0.25, *, body: Body | None = None,
+def kick_timing_energies(L0, rest: str, taus, move: str, shape_time: float = 0.25, *, body: BodyLike = None,
                          profile: str = "cubic", rtol: float = 1e-10, atol: float = 1e-10):
     """The energy after resting tau (each of `taus`, s) in shape `rest` from L0, then the move `move`
     over `shape_time` seconds: E_5(tau_3) of fig:E5slow is kick_timing_energies(L3_0, "DU", taus, "HL");

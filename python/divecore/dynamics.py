@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _checks, _core
-from ._core import Body, SequenceSummary, Stage
-from .body import resolve_body
+from ._core import SequenceSummary, Stage
+from .body import BodyLike, resolve_body
 
 __all__ = ["MAX_SAMPLES", "Trajectory", "run", "trajectory"]
 
@@ -34,7 +34,7 @@ def _options(rtol, atol, max_steps) -> tuple[float, float, int]:
     return _checks.real("rtol", rtol), _checks.real("atol", atol), _checks.whole("max_steps", max_steps, 1, 2**62)
 
 
-def _start(body: Body | None, L0, l: float, orientation):
+def _start(body: BodyLike, L0, l: float, orientation):
     body = resolve_body(body)
     if L0 is None:
         L0 = np.array([0.0, _checks.positive("l", l), 0.0])
@@ -58,7 +58,7 @@ def run(
     L0=None,
     *,
     l: float = 100.0,
-    body: Body | None = None,
+    body: BodyLike = None,
     orientation=None,
     rtol: float = 1e-10,
     atol: float = 1e-10,
@@ -116,7 +116,7 @@ def trajectory(
     *,
     samples: int = 500,
     l: float = 100.0,
-    body: Body | None = None,
+    body: BodyLike = None,
     orientation=None,
     rtol: float = 1e-10,
     atol: float = 1e-10,

@@ -6,7 +6,8 @@ import re
 from dataclasses import dataclass
 
 from . import _checks
-from ._core import Body, DiveImpossible
+from ._core import DiveImpossible
+from .body import BodyLike
 
 __all__ = ["FinaCode", "dive_from_code", "parse_code"]
 
@@ -59,7 +60,7 @@ def parse_code(code: str) -> FinaCode:
                     POSITIONS[position])
 
 
-def dive_from_code(code: str, l: float = 100.0, shape_time: float = 0.25, *, body: Body | None = None, **options):
+def dive_from_code(code: str, l: float = 100.0, shape_time: float = 0.25, *, body: BodyLike = None, **options):
     """Build the dive a FINA code names, where the paper's mechanism covers it: forward twisting
     somersaults in the free position with a whole number of twists. Other codes raise
     DiveImpossible naming the part of the code the model cannot do yet, and why."""

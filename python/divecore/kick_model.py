@@ -29,8 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _checks, _core
-from ._core import Body
-from .body import resolve_body
+from .body import BodyLike, resolve_body
 from .tables import Column, Table
 
 __all__ = [
@@ -179,7 +178,7 @@ def _dive_table(mechanism: str, dive) -> Table:
 # tab:5stage, tab:9stage
 
 
-def five_stage_coefficients(body: Body | None = None) -> dict:
+def five_stage_coefficients(body: BodyLike = None) -> dict:
     """The time coefficients of tab:5stage (times x l, independent of l).
 
     tau_1 = tau_5 = (tau1_m m - tau1_n n) / l and total time T_5 = (total_m m - total_n n) / l, from the
@@ -190,7 +189,7 @@ def five_stage_coefficients(body: Body | None = None) -> dict:
     return _coefficients(_core._kick_coefficients(resolve_body(body), "five-stage"), "five-stage")
 
 
-def five_stage(somersaults: float = 1.5, twists: int = 5, l: float = 100.0, body: Body | None = None) -> Table:
+def five_stage(somersaults: float = 1.5, twists: int = 5, l: float = 100.0, body: BodyLike = None) -> Table:
     """tab:5stage: the simple twisting somersault of m somersaults and n twists (fig:5stage).
 
     Stages 1, 3, 5 (UU, DU, UU) with LU and HU kicks between. Stage 1 and 5 rest at l = (0, l, 0)
@@ -203,12 +202,12 @@ def five_stage(somersaults: float = 1.5, twists: int = 5, l: float = 100.0, body
     return _dive_table("five-stage", _dive("five-stage", somersaults, twists, l, body))
 
 
-def five_stage_sequence(somersaults: float = 1.5, twists: int = 5, l: float = 100.0, body: Body | None = None) -> list:
+def five_stage_sequence(somersaults: float = 1.5, twists: int = 5, l: float = 100.0, body: BodyLike = None) -> list:
     """The stages of tab:5stage for `divecore.run`: UU tau_1, LU kick, DU n T_3, HU kick, UU tau_5."""
     return list(_dive("five-stage", somersaults, twists, l, body).stages)
 
 
-def nine_stage_coefficients(body: Body | None = None) -> dict:
+def nine_stage_coefficients(body: BodyLike = None) -> dict:
     """The time coefficients of tab:9stage (times x l, independent of l).
 
     tau_1 = tau_9 = (tau1_m m - tau1_n n - tau1_0) / l from Delta phi_kick = 2 pi m with
@@ -219,7 +218,7 @@ def nine_stage_coefficients(body: Body | None = None) -> dict:
     return _coefficients(_core._kick_coefficients(resolve_body(body), "nine-stage"), "nine-stage")
 
 
-def nine_stage(somersaults: float = 1.5, twists: int = 5, l: float = 100.0, body: Body | None = None) -> Table:
+def nine_stage(somersaults: float = 1.5, twists: int = 5, l: float = 100.0, body: BodyLike = None) -> Table:
     """tab:9stage: the faster twisting somersault of m somersaults and n twists (fig:9stage).
 
     Stages 1, 3, 5, 7, 9 (UU, DU, UD, DU, UU) with LU, HL, LH, HU kicks between: tau_3 = tau_7 = T_3/2
@@ -232,12 +231,12 @@ def nine_stage(somersaults: float = 1.5, twists: int = 5, l: float = 100.0, body
     return _dive_table("nine-stage", _dive("nine-stage", somersaults, twists, l, body))
 
 
-def nine_stage_sequence(somersaults: float = 1.5, twists: int = 5, l: float = 100.0, body: Body | None = None) -> list:
+def nine_stage_sequence(somersaults: float = 1.5, twists: int = 5, l: float = 100.0, body: BodyLike = None) -> list:
     """The stages of tab:9stage for `divecore.run`, with the LU, HL, LH and HU kicks between."""
     return list(_dive("nine-stage", somersaults, twists, l, body).stages)
 
 
-def max_twists(somersaults: float, mechanism: str = "five-stage", l: float = 100.0, body: Body | None = None) -> int:
+def max_twists(somersaults: float, mechanism: str = "five-stage", l: float = 100.0, body: BodyLike = None) -> int:
     """The largest whole n for which every stage time of the dive is positive (sec:fastkick).
 
     tau_1 = (tau1_m m - tau1_n n - tau1_0) / l > 0 (tau1_0 = 0 for the 5-stage dive); the twisting
@@ -259,7 +258,7 @@ def _timing_arguments(kick, l, body) -> tuple:
     return resolve_body(body), _checks.choice("kick", kick, TIMING_KICKS), _checks.positive("l", l)
 
 
-def kick_timing_curve(tau3, kick: str = "HU", l: float = 100.0, body: Body | None = None) -> np.ndarray | np.float64:
+def kick_timing_curve(tau3, kick: str = "HU", l: float = 100.0, body: BodyLike = None) -> np.ndarray | np.float64:
     """fig:E5tk: E_5(tau_3), the energy after a kick performed tau_3 into stage 3.
 
     Stage 3 is the DU orbit through R_x(-X) l (eq:L30). kick = "HU": L_5(0; tau_3) = R_x(X) L_3(tau_3)
@@ -274,7 +273,7 @@ def kick_timing_curve(tau3, kick: str = "HU", l: float = 100.0, body: Body | Non
     return E if t.ndim else np.float64(E)
 
 
-def kick_timing_maximum(kick: str = "HU", l: float = 100.0, body: Body | None = None) -> tuple:
+def kick_timing_maximum(kick: str = "HU", l: float = 100.0, body: BodyLike = None) -> tuple:
     """The global maximum (tau_3, E_5) of fig:E5tk over one period T_3, found numerically.
 
     The curve is sampled over [0, T_3) and its best samples refined (Brent), then the maximum is the
@@ -285,7 +284,7 @@ def kick_timing_maximum(kick: str = "HU", l: float = 100.0, body: Body | None = 
     return float(tau), float(energy)
 
 
-def wobbling_threshold(kick: str = "HU", l: float = 100.0, body: Body | None = None) -> float:
+def wobbling_threshold(kick: str = "HU", l: float = 100.0, body: BodyLike = None) -> float:
     """The separatrix energy l^2 / (2 J_y) of the shape a fig:E5tk kick ends in (fig:E5tk's shading).
 
     For HU (shape UU) it is l^2 / (2 I_s,y) = E_1; for HL (shape UD) l^2 / (2 J_t,y). E_5 below it is
@@ -302,7 +301,7 @@ def _som2twi(l, body):
     return _core._som2twi(resolve_body(body), _checks.positive("l", l))
 
 
-def som2twi_sequence(l: float = 100.0, body: Body | None = None, root: int = 0,
+def som2twi_sequence(l: float = 100.0, body: BodyLike = None, root: int = 0,
                      tau1: float = 0.0, tau11: float = 0.0) -> list:
     """The kicks and rests of tab:som2twi for `divecore.run`, from l = (0, l, 0) to l_t = (0, 0, -l).
 
@@ -315,7 +314,7 @@ def som2twi_sequence(l: float = 100.0, body: Body | None = None, root: int = 0,
     return list(_core._som2twi_sequence(solution, root, tau1, tau11))
 
 
-def som2twi(l: float = 100.0, body: Body | None = None) -> Table:
+def som2twi(l: float = 100.0, body: BodyLike = None) -> Table:
     """tab:som2twi: from pure somersault to pure twist by impulsive shape changes (sec:som2twi).
 
     Stage 1 UU at l; LU; stage 3 DU for T_3/2; HL; stage 5 UD from -R_x(X+Y+2p) l for T_5/2; LH;

@@ -8,8 +8,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from . import _checks
-from ._core import Body
-from .body import resolve_body
+from .body import BodyLike, resolve_body
 from .body.geometry import rest_shape
 
 __all__ = ["ModelSummary", "model_summary"]
@@ -52,7 +51,7 @@ class ModelSummary:
         )
 
 
-def model_summary(body: Body | None = None) -> ModelSummary:
+def model_summary(body: BodyLike = None) -> ModelSummary:
     """The model's I_s, J_t, p(DU), X = -Theta(LU), Y = Theta(HL) and a_0..a_7 (default: Frohlich's athlete)."""
     body = resolve_body(body)
     layout = np.diag(body.inertia(*rest_shape("UU")))

@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _checks, _core
-from ._core import Body, Stage
-from .body import resolve_body
+from ._core import Stage
+from .body import BodyLike, resolve_body
 from .body.geometry import shape_code
 from .dynamics import _stages
 
@@ -82,7 +82,7 @@ def scan(
     *,
     L0=None,
     l: float = 100.0,
-    body: Body | None = None,
+    body: BodyLike = None,
     threads: int | None = None,
     rtol: float = 1e-10,
     atol: float = 1e-10,
@@ -182,7 +182,7 @@ def scan_e5(
     kick: str = "HL",
     l: float = 100.0,
     shape_time: float = 0.25,
-    body: Body | None = None,
+    body: BodyLike = None,
     threads: int | None = None,
     rtol: float = 1e-10,
     atol: float = 1e-10,

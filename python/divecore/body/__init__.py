@@ -29,7 +29,7 @@ from .files import (
     validate_body_dict,
 )
 from .frohlich import FROHLICH_TABLE, frohlich_from_parts, frohlich_parts
-from .registry import DEFAULT_BODY, NAMED_BODIES, resolve_body
+from .registry import DEFAULT_BODY, NAMED_BODIES, BodyLike, resolve_body
 from .solids import Cuboid, Cylinder, Solid, Sphere, Stadium, StadiumSolid, TruncatedCone, combine, segment_from_parts
 from .yeadon import body_dict_from_yeadon, body_from_yeadon
 
@@ -44,6 +44,7 @@ __all__ = [
     "LENGTH_UNITS",
     "MASS_UNITS",
     "NAMED_BODIES",
+    "BodyLike",
     "Cuboid",
     "Cylinder",
     "Solid",

@@ -9,14 +9,18 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping
-from typing import Any, Callable, NamedTuple
+from typing import Any, Callable, NamedTuple, Union
 
 from .._core import Body
 from .files import body_from_dict, load_body
 from .frohlich import frohlich_from_parts
 from .yeadon import SAMPLE_MEASUREMENTS, body_from_yeadon
 
-__all__ = ["DEFAULT_BODY", "NAMED_BODIES", "NamedBody", "body_help", "resolve_body"]
+__all__ = ["DEFAULT_BODY", "NAMED_BODIES", "BodyLike", "NamedBody", "body_help", "resolve_body"]
+
+#: what every function taking a body accepts: a Body, a name of NAMED_BODIES ("frohlich", "yeadon:PATH"),
+#: the path of a .json / .toml body file, a dict in the body-file format, or None (the default body)
+BodyLike = Union[Body, str, os.PathLike[str], Mapping[str, Any], None]
 
 
 class NamedBody(NamedTuple):
@@ -75,7 +79,7 @@ def _named(spec: str) -> Body | None:
     return None
 
 
-def resolve_body(spec: Any = None) -> Body:
+def resolve_body(spec: BodyLike = None) -> Body:
     """The Body meant by ``spec``: None (``DEFAULT_BODY``, the paper's Appendix A model), a name of
     ``NAMED_BODIES`` ("frohlich", "frohlich-parts" = ``frohlich_from_parts()``, "yeadon:PATH" = an
     athlete's measurements through ``body_from_yeadon``), a Body (returned as is), a dict in the

@@ -42,8 +42,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from .. import _checks, _core
-from .._core import Body
-from ..body import resolve_body
+from ..body import BodyLike, resolve_body
 from ..body.geometry import pose
 
 __all__ = ["FORMATS", "Frame", "animate", "frame_times", "frames"]
@@ -145,7 +144,7 @@ def _total_time(source) -> float:
     return float(sum(s.duration for s in source))
 
 
-def _motion(source, times: np.ndarray, body: Body | None, l: float | None) -> _Motion:
+def _motion(source, times: np.ndarray, body: BodyLike, l: float | None) -> _Motion:
     """The state at the frame times of a DiveResult, a sequence of Stage or a Trajectory; the running
     counts are the trajectory's own integrals (Cabrera's somersault and the winding of L)."""
     from ..dynamics import trajectory
@@ -214,7 +213,7 @@ def _sphere_mesh():
 
 
 class _Renderer:
-    def __init__(self, body: Body | None, size: tuple[int, int], motion: _Motion):
+    def __init__(self, body: BodyLike, size: tuple[int, int], motion: _Motion):
         self.Image, self.ImageDraw, ImageFont = _pil()
         self.body = resolve_body(body)
         self.size = size
@@ -298,7 +297,7 @@ class _Renderer:
 
 
 def frames(dive_or_stages, fps: float = 25, speed: float = 1.0, size=(480, 480), *,
-           body: Body | None = None, l: float | None = None) -> Iterator[Frame]:
+           body: BodyLike = None, l: float | None = None) -> Iterator[Frame]:
     """The frames of the animation of `dive_or_stages` (a DiveResult, a sequence of Stage, or a
     Trajectory) as `Frame` (time, image, stage, code, somersaults, twists); see the module's
     docstring for what is drawn and when. `body` (default Frohlich's) must be the body the dive was
@@ -320,7 +319,7 @@ def frames(dive_or_stages, fps: float = 25, speed: float = 1.0, size=(480, 480),
 
 
 def animate(dive_or_stages, out, *, fps: float = 25, speed: float = 1.0, size=(480, 480),
-            body: Body | None = None, l: float | None = None) -> str:
+            body: BodyLike = None, l: float | None = None) -> str:
     """Write the animation of `dive_or_stages` to `out` (.gif, .mp4 or .html, by suffix) and return
     its path. Real time for speed = 1; speed < 1 slows it down (the file lasts total_time / speed)."""
     suffix = _suffix(out)

@@ -27,8 +27,7 @@ import math
 import numpy as np
 
 from .. import _core
-from .._core import Body
-from ..body import resolve_body
+from ..body import BodyLike, resolve_body
 from ..body.geometry import move_shapes, pose
 from ._common import add_3d, figure
 
@@ -135,7 +134,7 @@ def _arrow(ax, start, vector, **kwargs):
 # fig:model
 
 
-def model(shape="DU", body: Body | None = None, frame_offset=(0.0, 0.75, -0.55), triad=0.2, **_ignored):
+def model(shape="DU", body: BodyLike = None, frame_offset=(0.0, 0.75, -0.55), triad=0.2, **_ignored):
     """fig:model: (a) the segments B_i (equivalent ellipsoids), their local frames F_i (axis triads of
     length `triad` m at each centre of mass, x red, y green, z blue) and the overall frame F_C (dashed
     triad, its origin moved by `frame_offset` m for clarity, as the paper's caption says); (b) the
@@ -206,7 +205,7 @@ def model(shape="DU", body: Body | None = None, frame_offset=(0.0, 0.75, -0.55),
 # fig:equilibria
 
 
-def equilibria(shape="UU", body: Body | None = None, l: float = 1.0, **_ignored):
+def equilibria(shape="UU", body: BodyLike = None, l: float = 1.0, **_ignored):
     """fig:equilibria: the steady rotations about the principal axes of I(shape) (J_x > J_y > J_z):
     (a) cartwheel, L along the J_x axis; (b) somersault, J_y; (c) twist, J_z. For shape UU these are
     the body x, y, z axes (the paper's L = (l,0,0), (0,l,0), (0,0,l)); for other shapes they are
@@ -266,7 +265,7 @@ def _tilt_label(code: str, theta: float) -> str:
 KICKS = ("LU", "UL", "LH", "HU", "UH", "HL")
 
 
-def fastkicks(body: Body | None = None, kicks=KICKS, **_ignored):
+def fastkicks(body: BodyLike = None, kicks=KICKS, **_ignored):
     """fig:fastkicks: for each impulsive shape change (the paper's LU, UL, LH, HU, UH, HL) the start and
     end poses (front views) with an arrow between them, the rotation L_+ = R_x(+-X or +-Y) L_- as the
     paper's subcaptions write it, and the tilt Theta = body.tilt(code) (eq:tilt) to 3 decimals.
@@ -309,7 +308,7 @@ def fastkicks(body: Body | None = None, kicks=KICKS, **_ignored):
 # fig:5stage, fig:9stage
 
 
-def strip(moves, start="UU", body: Body | None = None, title: str = "", **_ignored):
+def strip(moves, start="UU", body: BodyLike = None, title: str = "", **_ignored):
     """A strip of poses: `start`, then the shape after each arm code in `moves`, with the codes as
     arrows between the poses (the layout of the paper's fig:5stage / fig:9stage tables). Each code
     must start from the current shape. Pose k is stage 2k + 1 of the dive, move k stage 2k + 2.
@@ -351,11 +350,11 @@ def strip(moves, start="UU", body: Body | None = None, title: str = "", **_ignor
     return fig
 
 
-def five_stage(body: Body | None = None, **_ignored):
+def five_stage(body: BodyLike = None, **_ignored):
     """fig:5stage: UU -LU-> DU -HU-> UU, the simplest 5-stage twisting somersault (see `strip`)."""
     return strip(("LU", "HU"), "UU", body, "fig:5stage  simplest 5-stage dive mechanics")
 
 
-def nine_stage(body: Body | None = None, **_ignored):
+def nine_stage(body: BodyLike = None, **_ignored):
     """fig:9stage: UU -LU-> DU -HL-> UD -LH-> DU -HU-> UU, the 9-stage dive (see `strip`)."""
     return strip(("LU", "HL", "LH", "HU"), "UU", body, "fig:9stage  9-stage dive for more twists")

@@ -8,8 +8,8 @@ import math
 import numpy as np
 
 from .. import _core, kick_model
-from .._core import Body, RigidOrbit
-from ..body import resolve_body
+from .._core import RigidOrbit
+from ..body import BodyLike, resolve_body
 from ..body.geometry import rest_shape
 from ..dynamics import run, trajectory
 from ._common import COLORS, MOMENTUM, add_3d, check_samples, figure
@@ -28,7 +28,7 @@ def _kick_model(l, body):
 
 
 def E5tk(l: float = 100.0, kicks=("HU", "HL"), samples: int = 801, periods: float = 1.0,
-         body: Body | None = None, **_ignored):
+         body: BodyLike = None, **_ignored):
     """fig:E5tk: E_5 against tau_3 in the kick model (LU kick, DU rest for tau_3, then the `kicks`).
 
     Lines: [0] E_5(tau_3) for kicks[0] (HU, the paper's curve), [1] for kicks[1] (HL), ...; then the
@@ -78,7 +78,7 @@ def E5tk(l: float = 100.0, kicks=("HU", "HL"), samples: int = 801, periods: floa
     return fig
 
 
-def L3kick(l: float = 100.0, kick: str = "HU", body: Body | None = None, samples: int = 400,
+def L3kick(l: float = 100.0, kick: str = "HU", body: BodyLike = None, samples: int = 400,
            **_ignored):
     """fig:L3kick: the orbit L_3(t) (black) and the family L_5(0; tau_3) = R_x(Theta) L_3(tau_3) of the
     `kick` (HU: Theta = X; blue dashed) on the L-sphere (left) and in the Mercator projection (right),
@@ -125,7 +125,7 @@ def _kick_path(stages, l, body, samples):
 
 
 def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,
-                  body: Body | None = None, samples: int = 2000, **_ignored):
+                  body: BodyLike = None, samples: int = 2000, **_ignored):
     """fig:9stagekick: the 9-stage kick-model dive (tab:9stage) on the L-sphere and in the Mercator
     projection: LU takes the equilibrium l to the upper loop (DU), HL to the lower, faster loop (UD),
     LH and HU reverse it. Mercator lines: [0..] the rest stages in order (one line each, stages with
@@ -172,7 +172,7 @@ def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,
     return fig
 
 
-def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, **_ignored):
+def twistorbit(l: float = 100.0, body: BodyLike = None, samples: int = 600, **_ignored):
     """fig:twistorbit (sec:som2twi), projected on the L_x L_y plane: [0] the orbit L_7(t) (blue, DU),
     [1] the orbit L_R(t) (red, UD) through L_R = R_x(X) l_t, [2] the family L_9(0; tau_7) =
     R_x(Y) L_7(tau_7) (red dashed), [3] the HL kick L_7(tau_7) -> L_R, [4] the UH kick L_R -> l_t,
@@ -207,7 +207,7 @@ def twistorbit(l: float = 100.0, body: Body | None = None, samples: int = 600, *
     return fig
 
 
-def som2twi(l: float = 100.0, body: Body | None = None, samples: int = 2000, **_ignored):
+def som2twi(l: float = 100.0, body: BodyLike = None, samples: int = 2000, **_ignored):
     """fig:som2twi: the pure somersault to pure twist sequence (tab:som2twi) on the L-sphere projected
     onto the L_x L_y plane. Lines: [0..] each stage with time (rests), then the kicks (dashed), then
     the start l and the end l_t."""

@@ -8,8 +8,7 @@ import math
 import numpy as np
 
 from .. import _core
-from .._core import Body
-from ..body import resolve_body
+from ..body import BodyLike, resolve_body
 from ..body.geometry import rest_shape
 from ._common import MOMENTUM, add_3d, check_samples, figure
 from .sphere import orbit_points, principal_separatrices, sphere
@@ -18,7 +17,7 @@ __all__ = ["rigidorbit", "sphereY"]
 
 
 def sphereY(l: float = 100.0, shape: str = "UU", twisting: int = 3, wobbling: int = 3,
-            body: Body | None = None, samples: int = 400, **_ignored):
+            body: BodyLike = None, samples: int = 400, **_ignored):
     """fig:sphereY: the L-sphere of a rigid shape with the four separatrices of 2E = l^2 / J_y from the
     poles (0, +-l, 0), and `twisting` twisting-somersault and `wobbling` wobbling-somersault orbits.
 
@@ -53,7 +52,7 @@ def sphereY(l: float = 100.0, shape: str = "UU", twisting: int = 3, wobbling: in
     return fig
 
 
-def rigidorbit(l: float = 100.0, body: Body | None = None, samples: int = 400, **_ignored):
+def rigidorbit(l: float = 100.0, body: BodyLike = None, samples: int = 400, **_ignored):
     """fig:rigidorbit: the orbit L_3(t) of the rigid DU shape through R_x(-X) l (eq:L30), a
     counterclockwise twisting somersault. Lines: [0] the orbit over one period, [1] its start L_3(0),
     [2] the pure somersault l."""
