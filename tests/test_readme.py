@@ -153,3 +153,15 @@ def test_the_cpp_example_compiles_and_runs(tmp_path):
     assert out.returncode == 0, out.stderr
     T, stages = out.stdout.split()
     assert float(T) == pytest.approx(0.339, rel=2e-3) and int(stages) == 9  # T_3 of tab:5stage
+
+
+SHOWN = re.compile(r"^```\n\$ (divecore [^\n]*)\n(.*?)^```", re.S | re.M)
+
+
+@pytest.mark.parametrize("command, shown", SHOWN.findall((ROOT / "README.md").read_text(encoding="utf-8")))
+def test_shown_output_is_what_the_command_prints(command, shown, tmp_path):
+    """The README's "$ divecore ..." blocks show exactly what the command prints."""
+    argv = [sys.executable, "-m", "divecore", *shlex.split(command)[1:]]
+    run = subprocess.run(argv, cwd=tmp_path, env=_scratch(tmp_path), capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout == shown
