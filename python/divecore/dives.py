@@ -10,7 +10,7 @@ from typing import Any
 from . import _checks, _core
 from ._core import Body, DiveImpossible
 from .body import resolve_body
-from .tables import Column, Table
+from .tables import Column, Table, counted
 
 __all__ = ["DiveImpossible", "DiveResult", "build_dive", "kick_timing_energies"]
 
@@ -112,7 +112,8 @@ class DiveResult:
         """tab:513XD for this dive (tab:5stage's layout for a 5-stage dive)."""
         s = self.summary
         title = (
-            f"{self.name + ': ' if self.name else ''}{self.somersaults:g} somersaults, {self.twists} twist{'' if self.twists == 1 else 's'}, "
+            f"{self.name + ': ' if self.name else ''}{counted(self.somersaults, 'somersault')}, "
+            f"{counted(self.twists, 'twist')}, "
             f"l = {self.l:g} kg m^2/s, tau_shape = {self.shape_time:g} s"
         )
         totals = {
@@ -197,7 +198,7 @@ class DiveResult:
         return self.to_text()
 
     def __repr__(self) -> str:
-        return (f"DiveResult({self.somersaults:g} somersaults, {self.twists} twists, l={self.l:g}, "
+        return (f"DiveResult({counted(self.somersaults, 'somersault')}, {counted(self.twists, 'twist')}, l={self.l:g}, "
                 f"shape_time={self.shape_time:g}, total_time={self.total_time:.4f})")
 
 

@@ -37,8 +37,8 @@ class FinaCode:
         return self.half_twists / 2
 
     def describe(self) -> str:
-        return (f"{self.code}: {self.direction} {self.somersaults:g} somersaults with {self.twists:g} twists, "
-                f"{self.position} position")
+        return (f"{self.code}: {self.direction} {self.somersaults:g} somersault{'' if self.somersaults == 1 else 's'} "
+                f"with {self.twists:g} twist{'' if self.twists == 1 else 's'}, {self.position} position")
 
 
 _CODE = re.compile(r"^5([1-4])([1-9])([0-9X])([A-D])$")

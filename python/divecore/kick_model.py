@@ -31,7 +31,7 @@ import numpy as np
 from . import _checks, _core
 from ._core import Body
 from .body import resolve_body
-from .tables import Column, Table
+from .tables import Column, Table, counted
 
 __all__ = [
     "five_stage",
@@ -164,7 +164,7 @@ def _dive_table(mechanism: str, dive) -> Table:
     angles = dict(X=dive.X, p=dive.p) if not constant else dict(X=dive.X, Y=dive.Y, p=dive.p)
     last = "tau_5" if not constant else "tau_9"
     return Table(
-        title=f"{label}  {m:g} somersaults, {n} twists, l = {l:g} kg m^2/s",
+        title=f"{label}  {counted(m, 'somersault')}, {counted(n, 'twist')}, l = {l:g} kg m^2/s",
         columns=_TIMING_COLUMNS,
         rows=[_row(row, text, dive.p, l) for row, text in zip(dive.rows, texts)],
         totals={"stage": "sum", "time": dive.total_time, "somersaults": dive.total_somersaults,

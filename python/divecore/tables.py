@@ -13,7 +13,13 @@ from typing import Any
 
 from . import _checks
 
-__all__ = ["Column", "Table"]
+__all__ = ["Column", "Table", "counted"]
+
+
+def counted(count: Any, noun: str) -> str:
+    """'1 twist', '5 twists', '1.5 somersaults': the noun singular for exactly 1 (`noun` is singular)."""
+    number = format(count, "g") if isinstance(count, float) else str(count)
+    return f"{number} {noun}{'' if count == 1 else 's'}"
 
 
 @dataclass(frozen=True)

@@ -110,6 +110,9 @@ inline std::string seconds(double t) {
   return os.str();
 }
 
+/// "s" for a count other than 1: "1 somersault", "1.5 somersaults".
+inline const char* plural(double count) { return count == 1 ? "" : "s"; }
+
 inline void validate(const char* fn, const DiveRequest& request) {
   require_finite(fn, "somersaults", request.somersaults);
   require_finite(fn, "l", request.l);
@@ -161,7 +164,8 @@ inline void check_dive(const char* fn, Dive& dive, const Body& body) {
   if (dive.somersault_error > std::max(1e-6, somersault_tolerance)) {
     std::ostringstream why;
     why.precision(3);
-    why << request.somersaults << " somersaults with " << request.twists << " twist" << (request.twists == 1 ? "" : "s")
+    why << request.somersaults << " somersault" << plural(request.somersaults) << " with " << request.twists << " twist"
+        << plural(request.twists)
         << " need a final pure somersault of " << seconds(last.duration)
         << ", an unstable equilibrium: it amplifies the return error (" << dive.return_error << " l at rtol "
         << request.rtol << ") to a somersault error of " << dive.somersault_error
@@ -177,9 +181,10 @@ inline double pure_somersault_time(const Body& body, const DiveRequest& request,
   const double tau1 = l * two_pi * (request.somersaults - middle_somersaults) / (4 * e1);
   if (tau1 < 0) {
     std::ostringstream why;
-    why.precision(3);
-    why << request.somersaults << " somersaults are fewer than the twisting part of this dive already turns ("
-        << middle_somersaults << "): the time in pure somersault would be negative (tau_1 = " << seconds(tau1) << ")";
+    why.precision(5);
+    why << request.somersaults << " somersault" << (request.somersaults == 1 ? " is" : "s are")
+        << " fewer than the twisting part of this dive already turns (" << middle_somersaults
+        << "): the time in pure somersault would be negative (tau_1 = " << tau1 << " s)";
     throw DiveImpossible(why.str());
   }
   return tau1;

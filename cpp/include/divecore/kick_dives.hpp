@@ -163,11 +163,13 @@ inline DiveImpossible infeasible(KickMechanism mechanism, const KickCoefficients
   const std::string stages = mechanism_words(mechanism), somersaults = printf_format("%g", m);
   const std::string negative = "the time in pure somersault would be negative (tau_1 = " + printf_format("%.2g", tau1) + " s)";
   if (most >= 1) {
-    return DiveImpossible(printf_format("%.0f", most) + " twists is the most this " + stages + " dive allows with " +
-                          somersaults + " somersaults: with " + std::to_string(n) + " " + negative);
+    return DiveImpossible(printf_format("%.0f", most) + (most == 1 ? " twist" : " twists") + " is the most this " + stages +
+                          " dive allows with " + somersaults + (m == 1 ? " somersault" : " somersaults") + ": with " +
+                          std::to_string(n) + " " + negative);
   }
-  return DiveImpossible(somersaults + " somersaults are too few for any twist in the " + stages +
-                        " dive: the twisting alone already turns more than " + somersaults + " somersaults, so with " +
+  return DiveImpossible(somersaults + (m == 1 ? " somersault is" : " somersaults are") + " too few for any twist in the " +
+                        stages + " dive: the twisting alone already turns more than " + somersaults +
+                        (m == 1 ? " somersault" : " somersaults") + ", so with " +
                         std::to_string(n) + " twist" + (n != 1 ? "s" : "") + " " + negative);
 }
 

@@ -12,6 +12,7 @@ import numpy as np
 from ..body import resolve_body
 from ..dives import build_dive, kick_timing_energies
 from ..dynamics import trajectory
+from ..tables import counted
 from ._common import COLORS, MOMENTUM, add_3d, check_samples, figure
 from .sphere import mercator_axes, shade_area, sphere, trajectory_mercator
 
@@ -32,8 +33,8 @@ def _dive(dive=None, somersaults=1.5, twists=5, l=100.0, shape_time=0.25, body=N
 
 
 def _describe(dive) -> str:
-    return (f"{dive.name + ': ' if getattr(dive, 'name', None) else ''}{dive.somersaults:g} somersaults, "
-            f"{dive.twists} twists, l = {dive.l:g} {MOMENTUM}, " + r"$\tau_{shape}$" + f" = {dive.shape_time:g} s")
+    return (f"{dive.name + ': ' if getattr(dive, 'name', None) else ''}{counted(dive.somersaults, 'somersault')}, "
+            f"{counted(dive.twists, 'twist')}, l = {dive.l:g} {MOMENTUM}, " + r"$\tau_{shape}$" + f" = {dive.shape_time:g} s")
 
 
 def _boundaries(stages) -> np.ndarray:

@@ -12,6 +12,7 @@ from .._core import Body, RigidOrbit
 from ..body.geometry import rest_shape
 from ..body import resolve_body
 from ..dynamics import run, trajectory
+from ..tables import counted
 from ._common import COLORS, MOMENTUM, add_3d, check_samples, figure
 from .sphere import mercator, mercator_axes, orbit_points, sphere
 
@@ -166,7 +167,7 @@ def ninestagekick(somersaults: float = 1.5, twists: int = 5, l: float = 100.0,  
     ax3.view_init(elev=15, azim=-50)
     mercator_axes(ax, "Mercator projection, mod 2" + r"$\pi$" + " removed")
     ax.legend(fontsize=7, loc="lower left")
-    fig.suptitle(f"fig:9stagekick  kick model, {somersaults:g} somersaults, {twists} twists, l = {l:g} {MOMENTUM}, "
+    fig.suptitle(f"fig:9stagekick  kick model, {counted(somersaults, 'somersault')}, {counted(twists, 'twist')}, l = {l:g} {MOMENTUM}, "
                  f"total time {summary.duration:.4f} s", fontsize=9)
     return fig
 
