@@ -326,7 +326,7 @@ def test_table_every_format(name):
     plain = ok("table", name)
     assert plain == ok("table", name, "--format", "text")
     assert plain.splitlines()[0] == d["title"]
-    assert [r[0] for r in grid(plain)[1:1 + len(stages)]] == [str(s) for s in stages]
+    assert [r[0] for r in grid(plain) if r[0].isdigit()][:len(stages)] == [str(s) for s in stages]
 
 
 def test_table_options_and_scaling():

@@ -36,6 +36,57 @@ def divecore_command(*argv):
 
 
 # --------------------------------------------------------------------------------------------------
+# 5. text tables within 100 columns, no noise where 0 is meant
+
+TEXT_FORMS = [
+    ["table", "five-stage"], ["table", "nine-stage"], ["table", "som2twi"],
+    ["table", "five-stage", "--somersaults", "1", "--twists", "1"], ["table", "nine-stage", "--twists", "12"],
+    ["table", "nine-stage", "--somersaults", "2.5", "--twists", "7", "--l", "37.5"], ["table", "som2twi", "--l", "37.5"],
+    ["table", "nine-stage", "--format", "markdown"], ["table", "som2twi", "--format", "markdown"],
+    ["dive", "513XD"], ["dive", "5132D"], ["dive", "5172D"], ["dive", "513XD", "--format", "markdown"],
+]
+TINY = re.compile(r"(?<![\w.])-?\d(?:\.\d+)?e-(?:0*[5-9]|\d\d+)\b")  # 3.51341e-14 and the like
+
+
+@pytest.mark.parametrize("argv", TEXT_FORMS, ids=[" ".join(a) for a in TEXT_FORMS])
+def test_text_tables_fit_and_show_no_noise(argv):
+    status, out, err = call(*argv)
+    assert status == 0, err
+    lines = out.splitlines()
+    if "markdown" not in argv:
+        assert max(map(len, lines)) <= 100, max(lines, key=len)
+    assert not TINY.search(out), TINY.search(out).group()
+    assert not re.search(r"(?<![\w.])-0(?:\.0+)?(?![\d.e])", out), "a negative zero"
+
+
+def test_every_kick_table_keeps_its_columns_and_rows():
+    status, out, _ = call("table", "nine-stage")
+    for heading in ("E_i", "T_i", "Somersault rate", "Twist rate", "tau_i", "m_i", "n_i", "L_i(0)", "Orbit L_i(t)"):
+        assert heading in out
+    stage_rows = [line for line in out.splitlines() if re.match(r"\s+[1-9] \|", line)]
+    assert len(stage_rows) == 2 * 5  # every stage in each block of columns
+
+
+def test_dive_513XD_is_the_readme_block():
+    readme = Path(divecore.__file__).resolve().parents[2] / "README.md"
+    text = readme.read_text(encoding="utf-8")
+    block = text[text.index("$ divecore dive 513XD\n") + len("$ divecore dive 513XD\n"):]
+    block = block[:block.index("```")]
+    status, out, _ = call("dive", "513XD")
+    assert out == block
+
+
+def test_column_shows_values_below_its_precision_as_zero():
+    from divecore.tables import Column, Table
+
+    column = Column("x", "x", format=".6g")
+    assert column.show(3.51341e-14, 98.923) == "0" and column.show(3.51341e-14) == "3.51341e-14"
+    assert Column("x", "x", format=".2f").show(-1e-12) == "0.00"
+    table = Table("t", [Column("x", "x", format=".6g")], [{"x": 100.0}, {"x": -7.8e-14}, {"x": 1e-3}])
+    assert [line.strip() for line in table.to_text().splitlines()[4:7]] == ["100", "0", "0.001"]
+
+
+# --------------------------------------------------------------------------------------------------
 # 6. singular for 1
 
 

@@ -285,7 +285,8 @@ def test_kick_model_dive_tables(build, stages):
     assert [int(r[0]) for r in rows[1:]] == stages
     lines = t.to_text().split("\n")
     assert t.title in lines[0]
-    assert sum(1 for line in lines if line.lstrip().startswith("sum")) == 1
+    sums = sum(1 for line in lines if line.lstrip().startswith("sum"))
+    assert 1 <= sums <= lines.count("") + 1  # at most one per block of columns (a wide table splits)
 
 
 def test_som2twi_table(som2twi):

@@ -31,7 +31,7 @@ import numpy as np
 from . import _checks, _core
 from ._core import Body
 from .body import resolve_body
-from .tables import Column, Table, counted
+from .tables import Column, Table, counted, shown_number
 
 __all__ = [
     "five_stage",
@@ -60,7 +60,8 @@ class _Vector(tuple):
         return super().__new__(cls, (float(x) + 0.0 for x in np.asarray(v, dtype=float)))
 
     def __str__(self) -> str:
-        return "(" + ", ".join(format(x, ".6g") for x in self) + ")"
+        scale = max(map(abs, self), default=0.0)  # components below its 6 digits print as 0
+        return "(" + ", ".join(shown_number(x, ".6g", scale) for x in self) + ")"
 
 
 def _scaled_text(v, l: float) -> str:
@@ -172,6 +173,7 @@ def _dive_table(mechanism: str, dive) -> Table:
         meta=dict(l=l, m=m, n=n, total_time=dive.total_time, kicks=kicks, **angles, coefficients=c,
                   tau1_formula=f"{tau1} / l", total_formula=f"{total} / l"),
         notes=[f"tau_1 = {last} = {tau1}/l; total {total}/l {paper}"],
+        key_columns=2,
     )
 
 
@@ -350,4 +352,5 @@ def som2twi(l: float = 100.0, body: Body | None = None) -> Table:
             + f" (paper: earlier 3.4946); tau_9 = {s.tau9_roots[0] * l:.4f}/l (paper 4.0735/l).",
             "E_t = l^2 / (2 I_s,z) per the README's Conventions and errata (the paper prints I_s,y).",
         ],
+        key_columns=2,
     )
