@@ -113,3 +113,29 @@ def test_singular_in_refusals():
     fina = divecore.fina.parse_code("5122D")
     assert fina.describe() == "5122D: forward 1 somersault with 1 twist, free position"
     assert "1 twist," in repr(divecore.build_dive(1.5, 1))
+
+
+# --------------------------------------------------------------------------------------------------
+# 8. a dive longer than any real flight says so
+
+
+def test_long_dive_warns():
+    status, out, err = call("dive", "5172D")
+    assert status == 0 and err == ""
+    assert "warning: 4.4755 s in the air" in out and "10 m platform" in out
+    data = json.loads(call("dive", "5172D", "--format", "json")[1])
+    assert len(data["warnings"]) == 1 and "10 m platform" in data["warnings"][0]
+    dive = divecore.dive_from_code("5172D")
+    assert dive.total_time > divecore.dives.FLIGHT_TIME_LIMIT and dive.warnings == data["warnings"]
+
+
+def test_the_513XD_has_no_warning():
+    dive = divecore.dive_from_code("513XD")
+    assert dive.warnings == [] and json.loads(dive.to_json())["warnings"] == []
+    assert "warning" not in call("dive", "513XD")[1]
+
+
+def test_flight_time_limit_is_a_10m_platform_flight():
+    g, H = 9.81, 11.0
+    flights = [(v + math.sqrt(v * v + 2 * g * H)) / g for v in (3.0, 4.0)]
+    assert 1.8 < flights[0] < flights[1] <= divecore.dives.FLIGHT_TIME_LIMIT < 2.05

@@ -14,6 +14,11 @@ from .tables import Column, Table, counted
 
 __all__ = ["DiveImpossible", "DiveResult", "build_dive", "kick_timing_energies"]
 
+#: The longest time in the air (s) a dive gets without a warning: the flight of a 10 m platform
+#: dive, t = (v + sqrt(v^2 + 2 g H)) / g with a take-off speed v ~ 3-4 m/s and a drop of the centre
+#: of mass H ~ 11 m (g = 9.81 m/s^2), is 1.8-2.0 s (the paper: about 1.5-1.6 s of it twisting).
+FLIGHT_TIME_LIMIT = 2.0
+
 
 _COLUMNS = [
     Column("stage", "Stage", format="d"),
@@ -84,6 +89,17 @@ class DiveResult:
     )
 
     @property
+    def warnings(self) -> list[str]:
+        """What makes this dive unlike a real one, in words (empty for the 513XD): a time in the air
+        above FLIGHT_TIME_LIMIT, longer than a 10 m platform dive's flight."""
+        out = []
+        if self.total_time > FLIGHT_TIME_LIMIT:
+            out.append(f"{self.total_time:.5g} s in the air: longer than the flight of a 10 m platform dive, about "
+                       f"1.8-{FLIGHT_TIME_LIMIT:.1f} s (t = (v + sqrt(v^2 + 2 g H))/g with take-off v = 3-4 m/s, "
+                       f"H = 11 m); a larger l makes the dive shorter")
+        return out
+
+    @property
     def areas(self) -> dict[str, float]:
         """fig:areas: A_2 .. A_8 (A_6 = A_4, A_7 = A_3, A_8 = A_2 by symmetry)."""
         return {f"A{k + 1}": s.area for k, s in enumerate(self.summaries) if 1 <= k <= 7}
@@ -139,7 +155,7 @@ class DiveResult:
             choice,
             f"{s.dynamic_phase:.2f} - {s.area / self.l**2:.2f} = 2 pi x {s.somersaults:.2f} somersaults; "
             f"T_i of a move is tau_i / n_i.",
-        ]
+        ] + [f"warning: {w}" for w in self.warnings]
         meta = {"l": self.l, "shape_time": self.shape_time, "somersaults": self.somersaults, "twists": self.twists}
         return Table(title, _COLUMNS, self.rows(), totals=totals, meta=meta, notes=notes)
 
@@ -172,6 +188,7 @@ class DiveResult:
             "period5": self.period5,
             "energy5": self.energy5,
             "checks": self.checks,
+            "warnings": self.warnings,
             "stages": stages,
         }
 
