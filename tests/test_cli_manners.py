@@ -139,3 +139,70 @@ def test_flight_time_limit_is_a_10m_platform_flight():
     g, H = 9.81, 11.0
     flights = [(v + math.sqrt(v * v + 2 * g * H)) / g for v in (3.0, 4.0)]
     assert 1.8 < flights[0] < flights[1] <= divecore.dives.FLIGHT_TIME_LIMIT < 2.05
+
+
+# --------------------------------------------------------------------------------------------------
+# 9. solids: dimensions out of range are a ValueError naming them
+
+SOLIDS = {
+    "Sphere": (lambda d, **k: solids.Sphere(d, **k), "radius"),
+    "Cuboid x": (lambda d, **k: solids.Cuboid(d, 1, 1, **k), "x"),
+    "Cuboid z": (lambda d, **k: solids.Cuboid(1, 1, d, **k), "z"),
+    "Cylinder radius": (lambda d, **k: solids.Cylinder(d, 1, **k), "radius"),
+    "Cylinder length": (lambda d, **k: solids.Cylinder(1, d, **k), "length"),
+    "TruncatedCone r0": (lambda d, **k: solids.TruncatedCone(d, 1, 1, **k), "r0"),
+    "TruncatedCone r1": (lambda d, **k: solids.TruncatedCone(0, d, 1, **k), "r1"),
+    "TruncatedCone length": (lambda d, **k: solids.TruncatedCone(1, 0, d, **k), "length"),
+    "Stadium radius": (lambda d, **k: solids.Stadium(d, 1, 1, **k), "r0"),
+    "Stadium thickness": (lambda d, **k: solids.Stadium(1, d, 1, **k), "t0"),
+    "StadiumSolid r1": (lambda d, **k: solids.StadiumSolid(1, 1, d, 1, 1, **k), "r1"),
+    "StadiumSolid t1": (lambda d, **k: solids.StadiumSolid(1, 1, 1, d, 1, **k), "t1"),
+    "StadiumSolid length": (lambda d, **k: solids.StadiumSolid(1, 1, 1, 1, d, **k), "length"),
+}
+
+
+@pytest.mark.parametrize("name", SOLIDS)
+@pytest.mark.parametrize("size", [1e200, 1e-200, 5e-324, 1.7e308, 1e10, 1e-10])
+@pytest.mark.parametrize("amount", [{"mass": 1.0}, {"density": 1000.0}])
+def test_solid_dimensions_out_of_range(name, size, amount):
+    make, argument = SOLIDS[name]
+    with pytest.raises(ValueError, match=rf"^{re.escape(argument)} = .* is outside \[1e-09, 1e\+09\] m"):
+        make(size, **amount)
+
+
+def test_truncated_cone_of_the_report():
+    with pytest.raises(ValueError, match=r"r0 = 1e\+200 is outside"):
+        solids.TruncatedCone(1e200, 1, 1, mass=1)
+
+
+@pytest.mark.parametrize("name", SOLIDS)
+@pytest.mark.parametrize("amount", [{"mass": 1e308}, {"mass": 5e-324}, {"density": 1e308}, {"density": 5e-324}])
+@pytest.mark.parametrize("size", [1e9, 1e-9])
+def test_solid_masses_that_overflow_or_vanish(name, amount, size):
+    make, _ = SOLIDS[name]
+    try:
+        solid = make(size, **amount)
+    except ValueError as error:
+        assert ("mass" in str(error) or "density" in str(error) or "volume" in str(error)), error
+        return
+    values = [solid.mass, solid.density, *solid.inertia.ravel(), *solid.centre_of_mass]
+    assert all(math.isfinite(v) for v in values) and solid.mass > 0 and np.trace(solid.inertia) > 0
+
+
+def test_zero_thickness_is_still_a_stadium():
+    assert solids.Stadium(0.1, 0.0, 0.3, mass=1).mass == 1
+
+
+@pytest.mark.parametrize("parts", [
+    [(1e308, [1e200, 0, 0], np.eye(3)), (1e308, [-1e200, 0, 0], np.eye(3))],
+    [(1.0, [1e300, 0, 0], np.eye(3)), (1.0, [-1e300, 0, 0], np.eye(3))],
+    [(1.0, [0, 0, 0], np.eye(3) * 1e308), (1.0, [0, 0, 0], np.eye(3) * 1e308)],
+])
+def test_combine_overflow_is_a_value_error(parts):
+    with pytest.raises(ValueError, match="combine"):
+        solids.combine(parts)
+
+
+def test_combine_of_tiny_parts_has_no_nan():
+    mass, centre, inertia = solids.combine([(5e-324, [1e-200, 0, 0], np.eye(3)), (5e-324, [0, 0, 0], np.eye(3))])
+    assert mass > 0 and np.all(np.isfinite(centre)) and np.all(np.isfinite(inertia))

@@ -9,7 +9,9 @@ a sphere or cuboid, the mid-point of the axis of a cylinder, cone or stadium sol
 ``rotation`` (3x3, solid frame -> segment frame) is optional. For the solids of revolution / the
 stadium solids ``axis`` ('x', 'y' or 'z') names the segment axis along which the solid's own z axis
 runs before ``rotation`` is applied. The r0 (t0) end is at -length/2 along the axis, the r1 (t1)
-end at +length/2, so a cone's centre of mass is *not* at ``position``.
+end at +length/2, so a cone's centre of mass is *not* at ``position``. Every length is in metres
+within [1e-9, 1e9] (``LENGTHS``; radii and thicknesses that may be 0 also 0), else a ValueError
+naming it.
 
 Each solid has ``volume``, ``mass``, ``density``, ``centre_of_mass`` (segment frame), ``inertia``
 (3x3 about the centre of mass, segment axes) and ``contains(points)`` (for numerical checks).
@@ -46,6 +48,20 @@ __all__ = [
 ]
 
 ArrayLike = Union[Sequence[float], np.ndarray]
+
+#: the lengths (m) a solid accepts: outside them its volume and inertia (length^3, length^5)
+#: would underflow or overflow long before any body is that small or large
+LENGTHS = (1e-9, 1e9)
+
+
+def _length(name: str, value: Any, zero: bool = False) -> float:
+    """A dimension in metres in [1e-9, 1e9] (or 0 when `zero`), as a float; ValueError naming it."""
+    value = _checks.nonnegative(name, value) if zero else _checks.positive(name, value)
+    if (value != 0 or not zero) and not LENGTHS[0] <= value <= LENGTHS[1]:
+        raise ValueError(f"{name} = {value:g} is outside [{LENGTHS[0]:g}, {LENGTHS[1]:g}] m"
+                         + (" (or 0)" if zero else "") + ": its volume and inertia would underflow or overflow")
+    return value
+
 
 #: the axis names of ``axis=`` and the rotation taking the solid's own z axis onto each (right-handed)
 AXIS_ROTATIONS = {
@@ -84,9 +100,13 @@ class Solid(abc.ABC):
         else:
             self.density = _checks.positive("density", density)
             self.mass = self.density * vol
-        if not (math.isfinite(self.mass) and math.isfinite(self.density) and self.mass > 0 and self.density > 0):
-            raise ValueError(f"{type(self).__name__}: mass {self.mass!r} kg and density {self.density!r} kg/m^3 "
-                             "must be finite and positive")
+        with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+            inertia = self.inertia
+        if not (math.isfinite(self.mass) and math.isfinite(self.density) and self.mass > 0 and self.density > 0
+                and np.all(np.isfinite(inertia)) and np.trace(inertia) > 0):
+            given = f"mass = {mass!r}" if mass is not None else f"density = {density!r}"
+            raise ValueError(f"{type(self).__name__}: {given} gives mass {self.mass!r} kg, density {self.density!r} "
+                             "kg/m^3 and an inertia that must all be finite and positive")
 
     _has_axis = False
 
@@ -142,7 +162,7 @@ class Sphere(Solid):
     """Uniform ball: I = 2/5 m r^2."""
 
     def __init__(self, radius, **kw):
-        self.radius = _checks.positive("radius", radius)
+        self.radius = _length("radius", radius)
         super().__init__(**kw)
 
     @property
@@ -164,7 +184,7 @@ class Cuboid(Solid):
     I = m/12 diag(y^2 + z^2, x^2 + z^2, x^2 + y^2)."""
 
     def __init__(self, x, y, z, **kw):
-        self.sides = np.array([_checks.positive("x", x), _checks.positive("y", y), _checks.positive("z", z)])
+        self.sides = np.array([_length("x", x), _length("y", y), _length("z", z)])
         super().__init__(**kw)
 
     @property
@@ -193,13 +213,13 @@ class TruncatedCone(Solid):
     _has_axis = True
 
     def __init__(self, r0, r1, length, **kw):
-        self.r0 = _checks.nonnegative("r0", r0)
-        self.r1 = _checks.nonnegative("r1", r1)
+        self.r0 = _length("r0", r0, zero=True)
+        self.r1 = _length("r1", r1, zero=True)
         if self.r0 == 0 and self.r1 == 0:
             raise ValueError("r0 = 0 and r1 = 0: at least one radius must be positive")
         if not 0 < self._s < math.inf:
             raise ValueError(f"r0, r1 = {self.r0:g}, {self.r1:g}: r0^2 + r0 r1 + r1^2 underflows or overflows")
-        self.length = _checks.positive("length", length)
+        self.length = _length("length", length)
         super().__init__(**kw)
 
     @property
@@ -240,7 +260,7 @@ class Cylinder(TruncatedCone):
     """Uniform circular cylinder: I_axis = m r^2 / 2, I_transverse = m (3 r^2 + h^2) / 12."""
 
     def __init__(self, radius, length, axis="z", **kw):
-        self.radius = _checks.positive("radius", radius)
+        self.radius = _length("radius", radius)
         super().__init__(radius, radius, length, axis=axis, **kw)
 
     def _local_centre(self):
@@ -263,11 +283,11 @@ class StadiumSolid(Solid):
     _has_axis = True
 
     def __init__(self, r0, t0, r1, t1, length, **kw):
-        self.r0 = _checks.nonnegative("r0", r0)
-        self.t0 = _checks.nonnegative("t0", t0)
-        self.r1 = _checks.nonnegative("r1", r1)
-        self.t1 = _checks.nonnegative("t1", t1)
-        self.length = _checks.positive("length", length)
+        self.r0 = _length("r0", r0, zero=True)
+        self.t0 = _length("t0", t0, zero=True)
+        self.r1 = _length("r1", r1, zero=True)
+        self.t1 = _length("t1", t1, zero=True)
+        self.length = _length("length", length)
         if self.r0 == 0 and self.r1 == 0:
             raise ValueError("r0 = 0 and r1 = 0: at least one radius must be positive")
         super().__init__(**kw)
