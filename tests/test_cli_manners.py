@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 import divecore
+from divecore import _files
 from divecore.body import solids
 from divecore.cli import main
 
@@ -33,6 +34,126 @@ def call(*argv):
 
 def divecore_command(*argv):
     return [sys.executable, "-m", "divecore", *argv]
+
+
+# --------------------------------------------------------------------------------------------------
+# 4. output files: checked before the work, written whole or not at all
+
+
+@pytest.mark.parametrize("where, words", [("missing/e5.csv", "does not exist"), (".", "is a directory")])
+def test_out_is_checked_before_the_scan(tmp_path, monkeypatch, where, words):
+    monkeypatch.setattr(divecore.scans, "scan_e5", lambda *a, **k: pytest.fail("the scan ran"))
+    status, stdout, stderr = call("scan", "e5", "-n", "10", "--out", str(tmp_path / where))
+    assert status == 1 and words in stderr and stderr.count("\n") == 1
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes anywhere")
+def test_out_in_a_read_only_directory(tmp_path):
+    tmp_path.chmod(0o500)
+    try:
+        status, _, stderr = call("scan", "e5", "-n", "10", "--out", str(tmp_path / "e5.csv"))
+    finally:
+        tmp_path.chmod(0o700)
+    assert status == 1 and "not writable" in stderr
+
+
+def _leftovers(directory, name):
+    return sorted(p.name for p in directory.iterdir() if p.name != name)
+
+
+def test_atomic_write_keeps_the_old_file_on_failure(tmp_path):
+    path = tmp_path / "data.csv"
+    path.write_text("old\n")
+    with pytest.raises(OSError):
+        with _files.atomic_write(path) as f:
+            f.write("new, half")
+            raise OSError("disk full")
+    assert path.read_text() == "old\n" and _leftovers(tmp_path, "data.csv") == []
+    with pytest.raises(KeyboardInterrupt):
+        with _files.atomic_write(path) as f:
+            f.write("new, half")
+            raise KeyboardInterrupt
+    assert path.read_text() == "old\n" and _leftovers(tmp_path, "data.csv") == []
+    with _files.atomic_write(path) as f:
+        f.write("new\n")
+    assert path.read_text() == "new\n" and _leftovers(tmp_path, "data.csv") == []
+
+
+def test_atomic_write_gives_the_usual_permissions(tmp_path):
+    path = tmp_path / "fresh.txt"
+    with _files.atomic_write(path) as f:
+        f.write("x")
+    umask = os.umask(0)
+    os.umask(umask)
+    assert path.stat().st_mode & 0o777 == 0o666 & ~umask
+    path.chmod(0o640)
+    with _files.atomic_write(path) as f:
+        f.write("y")
+    assert path.stat().st_mode & 0o777 == 0o640
+
+
+def test_a_scan_whose_write_fails_leaves_the_old_file(tmp_path, monkeypatch):
+    out = tmp_path / "e5.csv"
+    out.write_text("old\n")
+
+    def fail(fd):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(_files.os, "fsync", fail)
+    status, _, stderr = call("scan", "e5", "-n", "10", "--out", str(out))
+    assert status == 1 and "No space left" in stderr
+    assert out.read_text() == "old\n" and _leftovers(tmp_path, "e5.csv") == []
+
+
+def test_a_file_size_limit_leaves_the_old_file(tmp_path):
+    out = tmp_path / "e5.csv"
+    out.write_text("old\n")
+    limit = ("import resource, runpy, sys; resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096)); "
+             "sys.argv = ['divecore', 'scan', 'e5', '-n', '2000', '--out', sys.argv[1]]; "
+             "runpy.run_module('divecore', run_name='__main__')")
+    result = subprocess.run([sys.executable, "-c", limit, str(out)], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 1 and "divecore: error:" in result.stderr and "Traceback" not in result.stderr
+    assert out.read_text() == "old\n" and _leftovers(tmp_path, "e5.csv") == []
+
+
+def test_save_body_is_atomic(tmp_path, monkeypatch):
+    path = tmp_path / "athlete.json"
+    divecore.save_body(divecore.Body.frohlich(), path)
+    old = path.read_text()
+
+    def broken(data, f, **options):
+        f.write('{"format": "divecore-bo')
+        raise OSError("disk full")
+
+    monkeypatch.setattr(divecore.body.files.json, "dump", broken)
+    with pytest.raises(OSError):
+        divecore.save_body(divecore.Body.frohlich(), path)
+    assert path.read_text() == old and _leftovers(tmp_path, "athlete.json") == []
+    monkeypatch.undo()
+    assert json.loads(path.read_text())["format"] == "divecore-body"
+
+
+def test_plot_writes_through_a_temporary_file(tmp_path, monkeypatch):
+    pytest.importorskip("matplotlib")
+    from divecore import plots
+
+    out = tmp_path / "model.svg"
+    out.write_text("old")
+    seen = []
+
+    def render(name, path, **options):
+        seen.append(path)
+        with open(path, "w") as f:
+            f.write("half")
+        raise RuntimeError("the drawing failed")
+
+    monkeypatch.setattr(plots, "render", render)
+    status, _, stderr = call("plot", "model", "--out", str(out))
+    assert status == 1 and "the drawing failed" in stderr
+    assert seen and seen[0] != str(out) and os.path.dirname(seen[0]) == str(tmp_path) and seen[0].endswith(".svg")
+    assert out.read_text() == "old" and _leftovers(tmp_path, "model.svg") == []
+    status, _, _ = call("plot", "model", "--out", str(tmp_path / "no" / "model.svg"))
+    assert status == 1
 
 
 # --------------------------------------------------------------------------------------------------

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from ._core import __version__
@@ -86,6 +87,7 @@ def _scan(args: argparse.Namespace) -> str:
 
     import numpy as np
 
+    from ._files import atomic_write, check_writable
     from .scans import scan_e5
 
     if not 1 <= args.n <= 10**9:
@@ -94,6 +96,8 @@ def _scan(args: argparse.Namespace) -> str:
         raise ValueError(f"--to = {args.to} is below --from = {getattr(args, 'from')}")
     if getattr(args, "from") < 0:
         raise ValueError(f"--from = {getattr(args, 'from')} is outside [0, inf) (a time in s)")
+    if args.out:
+        check_writable(args.out)  # before the work, not after it
     taus = np.linspace(getattr(args, "from"), args.to, args.n)
     started = time.monotonic()
     show = not args.quiet
@@ -118,7 +122,7 @@ def _scan(args: argparse.Namespace) -> str:
     lines = ["tau3,E5"] + [f"{t!r},{e!r}" for t, e in zip(taus[:done].tolist(), result.energy[:done].tolist())]
     text = "\n".join(lines) + "\n"
     if args.out:
-        with open(args.out, "w") as f:
+        with atomic_write(args.out, "w") as f:
             f.write(text)
         best = int(np.nanargmax(result.energy[:done])) if done else 0
         return (f"wrote {done} timings to {args.out}; maximum E5 = {result.energy[best]:.6f} J "
@@ -136,6 +140,12 @@ def _plot(args: argparse.Namespace) -> str:
     if args.name not in plots.FIGURES:
         raise ValueError(f"figure {args.name!r} is not one of {', '.join(plots.FIGURES)}")
     out = args.out or f"{args.name}.png"
+    suffix = os.path.splitext(out)[1].lower().lstrip(".")
+    if suffix not in plots.FORMATS:
+        raise ValueError(f"--out {out!r}: the format .{suffix} is not one of .png, .pdf, .svg")
+    from ._files import atomic_path, check_writable
+
+    check_writable(out)
     options = {k: v for k, v in (("somersaults", args.somersaults), ("twists", args.twists), ("l", args.l),
                                   ("shape_time", args.shape_time)) if v is not None}
     import inspect
@@ -146,17 +156,24 @@ def _plot(args: argparse.Namespace) -> str:
     for key in options:
         if key not in accepted:
             raise ValueError(f"figure {args.name} takes no --{key.replace('_', '-')}")
-    plots.render(args.name, out, dpi=args.dpi, **options)
+    with atomic_path(out) as temporary:
+        plots.render(args.name, temporary, dpi=args.dpi, **options)
     return f"wrote {out}"
 
 
 def _animate(args: argparse.Namespace) -> str:
+    from ._files import atomic_path, check_writable
     from .plots import animation
 
+    if args.out:
+        animation._suffix(args.out)
+        check_writable(args.out)
     body = _body(args)
     dive = _build(args, mechanism=args.mechanism, body=body)
     out = args.out or f"{dive.name or 'dive'}.gif"
-    animation.animate(dive, out, fps=args.fps, speed=args.speed, size=(args.size, args.size), body=body)
+    check_writable(out)
+    with atomic_path(out) as temporary:
+        animation.animate(dive, temporary, fps=args.fps, speed=args.speed, size=(args.size, args.size), body=body)
     return f"wrote {out} ({dive.total_time / args.speed:.2f} s at {args.fps:g} frames per second)"
 
 
@@ -254,7 +271,8 @@ def build_parser() -> argparse.ArgumentParser:
                       help="duration of each realistic arm move in s (default 0.25)")
     scan.add_argument("--threads", type=_positive(int), default=None, help="threads (default: all cores)")
     scan.add_argument("--rtol", type=_positive(float), default=1e-10, help="integration tolerance (default 1e-10)")
-    scan.add_argument("--out", help="write the CSV to this file instead of stdout")
+    scan.add_argument("--out", help="write the CSV to this file instead of stdout (checked before the scan; "
+                      "written whole or not at all)")
     scan.add_argument("--quiet", action="store_true", help="no progress bar")
     _body_option(scan)
     scan.set_defaults(run=_scan)

@@ -18,6 +18,7 @@ import numpy as np
 
 from .. import _checks
 from .._core import Body, Segment
+from .._files import atomic_write
 
 __all__ = [
     "ANGLE_UNITS",
@@ -406,7 +407,7 @@ def save_body(body: Body, path: str | os.PathLike, *, name: str | None = None) -
     if not p.lower().endswith(".json"):
         raise ValueError(f"path: body files are written as .json (TOML is read-only), got {p!r}")
     data = body_to_dict(body, name=name)  # checked before the file is touched
-    with open(p, "w", encoding="utf-8") as f:
+    with atomic_write(p, "w", encoding="utf-8") as f:  # whole or not at all; an old file survives a failure
         json.dump(data, f, indent=2)
         f.write("\n")
 
