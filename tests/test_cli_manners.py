@@ -37,6 +37,76 @@ def divecore_command(*argv):
 
 
 # --------------------------------------------------------------------------------------------------
+# 2. the progress bar: on a terminal, or when asked for
+
+
+def test_no_progress_bar_off_a_terminal(tmp_path):
+    out = tmp_path / "e5.csv"
+    status, stdout, stderr = call("scan", "e5", "-n", "40", "--out", str(out))  # stderr is a StringIO
+    assert status == 0 and stderr == "" and "wrote 40 timings" in stdout
+    status, _, stderr = call("scan", "e5", "-n", "40", "--out", str(out), "--progress")
+    assert status == 0 and "40/40 timings" in stderr
+    status, _, stderr = call("scan", "e5", "-n", "40", "--out", str(out), "--no-progress")
+    assert status == 0 and stderr == ""
+
+
+def test_progress_bar_on_a_terminal(monkeypatch, tmp_path):
+    err = io.StringIO()
+    err.isatty = lambda: True
+    monkeypatch.setattr(sys, "stderr", err)
+    with contextlib.redirect_stdout(io.StringIO()):
+        assert main(["scan", "e5", "-n", "40", "--out", str(tmp_path / "e5.csv")]) == 0
+    assert "40/40 timings" in err.getvalue()
+
+
+# --------------------------------------------------------------------------------------------------
+# 3. Ctrl-C in a scan: exit 130, the part done written and called partial, its maximum only
+
+
+def _interrupt_scan(monkeypatch, done):
+    """scan_e5 as if Ctrl-C came after `done` timings."""
+    real = divecore.scans.scan_e5
+
+    def interrupted(taus, **options):
+        result = real(taus[:max(done, 1)], **{k: v for k, v in options.items() if k != "progress"})
+        energy = np.full(len(taus), np.nan)
+        energy[:done] = result.energy[:done]
+        result.energy, result.count, result.completed = energy, done, False
+        return result
+
+    monkeypatch.setattr(divecore.scans, "scan_e5", interrupted)
+
+
+def test_ctrl_c_writes_the_part_done_and_says_partial(monkeypatch, tmp_path):
+    _interrupt_scan(monkeypatch, 7)
+    out = tmp_path / "e5.csv"
+    status, stdout, stderr = call("scan", "e5", "-n", "100", "--out", str(out))
+    assert status == 130
+    assert stdout.startswith("interrupted: wrote 7 of 100 timings (partial") and str(out) in stdout
+    rows = out.read_text().splitlines()
+    assert rows[0] == "tau3,E5" and len(rows) == 8
+    best = max(float(r.split(",")[1]) for r in rows[1:])
+    assert f"maximum E5 = {best:.6f} J" in stdout and "over those" in stdout and "nan" not in stdout
+
+
+def test_ctrl_c_to_stdout(monkeypatch):
+    _interrupt_scan(monkeypatch, 3)
+    status, stdout, stderr = call("scan", "e5", "-n", "100")
+    assert status == 130 and len(stdout.splitlines()) == 4
+    assert "interrupted: printed 3 of 100 timings (partial" in stderr and "nan" not in stderr
+
+
+def test_ctrl_c_before_anything_was_done_claims_nothing(monkeypatch, tmp_path):
+    _interrupt_scan(monkeypatch, 0)
+    out = tmp_path / "e5.csv"
+    out.write_text("old\n")
+    status, stdout, stderr = call("scan", "e5", "-n", "100", "--out", str(out))
+    assert status == 130 and stdout == ""
+    assert "nothing written" in stderr and "nan" not in stderr and "maximum" not in stderr
+    assert out.read_text() == "old\n"
+
+
+# --------------------------------------------------------------------------------------------------
 # 4. output files: checked before the work, written whole or not at all
 
 

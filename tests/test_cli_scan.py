@@ -13,10 +13,11 @@ from divecore.cli import main
 
 def test_scan_writes_csv(tmp_path, capsys):
     out = tmp_path / "scan.csv"
-    assert main(["scan", "e5", "--from", "0", "--to", "0.1", "-n", "50", "--realistic", "--out", str(out)]) == 0
+    assert main(["scan", "e5", "--from", "0", "--to", "0.1", "-n", "50", "--realistic", "--out", str(out),
+                 "--progress"]) == 0
     captured = capsys.readouterr()
     assert "wrote 50 timings" in captured.out and "maximum E5" in captured.out
-    assert "50/50 timings" in captured.err  # the progress bar
+    assert "50/50 timings" in captured.err  # the progress bar, asked for (stderr is no terminal here)
     with out.open() as f:
         rows = list(csv.DictReader(f))
     assert len(rows) == 50
@@ -60,9 +61,10 @@ def test_ctrl_c_stops_cleanly_and_keeps_what_was_done(tmp_path):
     import time
 
     out = tmp_path / "partial.csv"
-    n = 5_000_000  # about a minute of work: it is interrupted after the first progress report
+    n = 5_000_000  # many seconds of work on one thread: it is interrupted after the first progress report
     process = subprocess.Popen([sys.executable, "-m", "divecore", "scan", "e5", "--realistic", "-n", str(n), "--out",
-                                str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                                str(out), "--threads", "1", "--progress"], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE)
     seen = b""
     deadline = time.monotonic() + 60
     try:
@@ -78,9 +80,14 @@ def test_ctrl_c_stops_cleanly_and_keeps_what_was_done(tmp_path):
             process.kill()
             process.communicate()
     stderr = (seen + stderr).decode()
-    assert process.returncode == 0, stderr
-    assert "interrupted after" in stderr and "Traceback" not in stderr
+    assert process.returncode == 130, stderr  # as a tool that SIGINT ended
+    assert "Traceback" not in stderr
     with out.open() as f:
         rows = list(csv.DictReader(f))
     assert 0 < len(rows) < n
     assert all(float(r["E5"]) > 0 for r in rows[:: max(1, len(rows) // 50)])
+    # Said to be partial, with the count and the maximum over the timings done only.
+    message = stdout.decode()
+    assert f"interrupted: wrote {len(rows)} of {n} timings (partial" in message, message
+    best = max(float(r["E5"]) for r in rows)
+    assert f"maximum E5 = {best:.6f} J" in message and "over those" in message and "nan" not in message

@@ -82,13 +82,28 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {_one_line(message)}\n")
 
 
-def _scan(args: argparse.Namespace) -> str:
+def _show_progress(args: argparse.Namespace) -> bool:
+    """--progress / --no-progress, else a bar only when stderr is a terminal (none in logs)."""
+    if args.progress is not None:
+        return args.progress
+    return sys.stderr.isatty()
+
+
+class _Outcome:
+    """What a command prints on stdout, a line for stderr, and its exit status."""
+
+    def __init__(self, text: str, message: str = "", status: int = 0):
+        self.text, self.message, self.status = text, message, status
+
+
+def _scan(args: argparse.Namespace):
     import time
 
     import numpy as np
 
     from ._files import atomic_write, check_writable
     from .scans import scan_e5
+    from .tables import counted
 
     if not 1 <= args.n <= 10**9:
         raise ValueError(f"-n = {args.n} is outside [1, 1e9]")
@@ -100,7 +115,7 @@ def _scan(args: argparse.Namespace) -> str:
         check_writable(args.out)  # before the work, not after it
     taus = np.linspace(getattr(args, "from"), args.to, args.n)
     started = time.monotonic()
-    show = not args.quiet
+    show = _show_progress(args) and not args.quiet
 
     def progress(done: int, total: int) -> None:
         if not show:
@@ -117,17 +132,29 @@ def _scan(args: argparse.Namespace) -> str:
     if show:
         print(file=sys.stderr)
     done = result.count
-    if not result.completed:
-        print(f"divecore: interrupted after {done} of {args.n} timings; writing those", file=sys.stderr)
+    if not result.completed and done == 0:
+        return _Outcome("", "divecore: interrupted before the first timings were done: nothing written", 130)
     lines = ["tau3,E5"] + [f"{t!r},{e!r}" for t, e in zip(taus[:done].tolist(), result.energy[:done].tolist())]
     text = "\n".join(lines) + "\n"
-    if args.out:
+    energies = result.energy[:done]
+    finite = np.flatnonzero(np.isfinite(energies))
+    best = int(finite[np.argmax(energies[finite])]) if finite.size else None
+    maximum = (f"maximum E5 = {energies[best]:.6f} J at tau3 = {taus[best]:.6f} s" if best is not None
+               else "no finite E5")
+    if result.completed:
+        if not args.out:
+            return text.rstrip("\n")
         with atomic_write(args.out, "w") as f:
             f.write(text)
-        best = int(np.nanargmax(result.energy[:done])) if done else 0
-        return (f"wrote {done} timings to {args.out}; maximum E5 = {result.energy[best]:.6f} J "
-                f"at tau3 = {taus[best]:.6f} s")
-    return text.rstrip("\n")
+        return f"wrote {counted(done, 'timing')} to {args.out}; {maximum}"
+    # Ctrl-C: the timings done are kept and said to be partial; exit status 130 as for SIGINT.
+    partial = f"of {args.n} timings (partial: tau3 up to {taus[done - 1]:.6f} s)"
+    if not args.out:
+        return _Outcome(text.rstrip("\n"), f"divecore: interrupted: printed {done} {partial}; {maximum} over those",
+                        130)
+    with atomic_write(args.out, "w") as f:
+        f.write(text)
+    return _Outcome(f"interrupted: wrote {done} {partial} to {args.out}; {maximum} over those", "", 130)
 
 
 def _plot(args: argparse.Namespace) -> str:
@@ -256,8 +283,8 @@ def build_parser() -> argparse.ArgumentParser:
         "scan",
         help="scan a kick timing on all cores: e5 is E_5 against the time tau_3 in stage 3 (fig:E5tk, fig:E5slow)",
         description="E_5 (J) against tau_3 (s): after the LU move (or kick) from pure somersault, the DU rest "
-        "for tau_3, then the HL move (or kick). Writes CSV (tau3,E5); a progress bar goes to stderr; Ctrl-C "
-        "stops and keeps the timings done.",
+        "for tau_3, then the HL move (or kick). Writes CSV (tau3,E5); a progress bar goes to a terminal's stderr; Ctrl-C "
+        "stops, keeps the timings done, says they are partial and exits with status 130.",
     )
     scan.add_argument("what", choices=["e5"], help="which scan")
     scan.add_argument("--from", type=_finite, default=0.0, help="first tau_3 in s (default 0)")
@@ -273,7 +300,9 @@ def build_parser() -> argparse.ArgumentParser:
     scan.add_argument("--rtol", type=_positive(float), default=1e-10, help="integration tolerance (default 1e-10)")
     scan.add_argument("--out", help="write the CSV to this file instead of stdout (checked before the scan; "
                       "written whole or not at all)")
-    scan.add_argument("--quiet", action="store_true", help="no progress bar")
+    scan.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                      help="a progress bar on stderr (default: only when stderr is a terminal)")
+    scan.add_argument("--quiet", action="store_true", help="no progress bar (as --no-progress)")
     _body_option(scan)
     scan.set_defaults(run=_scan)
 
@@ -314,7 +343,15 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
-        print(args.run(args))
+        outcome = args.run(args)
+        if not isinstance(outcome, _Outcome):
+            outcome = _Outcome(outcome)
+        if outcome.text or not outcome.message:
+            print(outcome.text)
+        sys.stdout.flush()
+        if outcome.message:
+            print(outcome.message, file=sys.stderr)
+        return outcome.status
     except (ValueError, TypeError, RuntimeError, ImportError, OSError) as error:
         message = _one_line(str(error)) if str(error) else type(error).__name__
         print(f"divecore: error: {message}", file=sys.stderr)
@@ -325,5 +362,3 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("divecore: interrupted", file=sys.stderr)
         return 130
-    return 0
-
