@@ -37,6 +37,32 @@ def divecore_command(*argv):
 
 
 # --------------------------------------------------------------------------------------------------
+# 1. a reader that goes away: quiet, as Unix tools are
+
+
+@pytest.mark.parametrize("argv", [["table", "nine-stage"], ["scan", "e5", "-n", "20000", "--no-progress"],
+                                  ["dive", "513XD"]])
+def test_closed_pipe_is_quiet(argv):
+    process = subprocess.Popen(divecore_command(*argv), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process.stdout.close()  # the reader is gone before divecore writes (like `| head` that has had enough)
+    with process.stderr:
+        stderr = process.stderr.read().decode()
+    assert process.wait(timeout=120) in (0, 141), stderr
+    assert stderr == ""  # no "Broken pipe" error, no "Exception ignored ... BrokenPipeError" at shutdown
+
+
+def test_pipe_closed_after_the_first_line():
+    head = subprocess.Popen(["head", "-1"], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+    process = subprocess.run(divecore_command("scan", "e5", "-n", "50000", "--no-progress"), stdout=head.stdin,
+                             stderr=subprocess.PIPE, timeout=120)
+    head.stdin.close()
+    with head.stdout:
+        assert head.stdout.read().decode() == "tau3,E5\n"
+    head.wait()
+    assert process.returncode in (0, 141) and process.stderr == b""
+
+
+# --------------------------------------------------------------------------------------------------
 # 2. the progress bar: on a terminal, or when asked for
 
 

@@ -340,6 +340,16 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _quiet_stdout() -> None:
+    """After a broken pipe: stdout to /dev/null, so that Python's flush at exit has nowhere to fail."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):  # stdout without a file descriptor (e.g. captured by a test)
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
@@ -352,6 +362,9 @@ def main(argv: list[str] | None = None) -> int:
         if outcome.message:
             print(outcome.message, file=sys.stderr)
         return outcome.status
+    except BrokenPipeError:  # the reader went away (divecore ... | head): stop quietly, as Unix tools do
+        _quiet_stdout()
+        return 141  # 128 + SIGPIPE, what a shell reports for a tool the signal ended
     except (ValueError, TypeError, RuntimeError, ImportError, OSError) as error:
         message = _one_line(str(error)) if str(error) else type(error).__name__
         print(f"divecore: error: {message}", file=sys.stderr)
