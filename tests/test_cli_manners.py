@@ -333,6 +333,62 @@ def test_singular_in_refusals():
 
 
 # --------------------------------------------------------------------------------------------------
+# 7. refusals that say what to change, with values that work
+
+
+def _refusal(*argv):
+    status, out, err = call(*argv)
+    assert status == 1 and out == "" and err.count("\n") == 1, err
+    return err.strip()
+
+
+def _numbers(text):
+    return [n for n in re.findall(r"(?<![\w.])-?\d+\.\d+(?:e[-+]\d+)?", text)]
+
+
+def test_too_few_somersaults_by_code():
+    err = _refusal("dive", "513XD", "--l", "120")
+    assert err.startswith("divecore: error: 513XD: 1.5 somersaults are fewer than the twisting part")
+    assert "would work instead: 2 somersaults (514XD)" in err
+    largest_l = float(re.search(r"--l ([\d.]+) or less", err).group(1))
+    shape_time = float(re.search(r"--shape-time ([\d.]+) or less", err).group(1))
+    divecore.dive_from_code("513XD", largest_l)  # each works
+    divecore.dive_from_code("513XD", 120, shape_time)
+    divecore.dive_from_code("514XD", 120)
+    with pytest.raises(divecore.DiveImpossible):  # and is the largest to 5 significant digits
+        divecore.dive_from_code("513XD", largest_l * 1.0002)
+    for number in _numbers(err):
+        assert len(number.lstrip("-0.").replace(".", "")) <= 5, number
+
+
+def test_too_few_somersaults_by_numbers_has_no_code():
+    err = _refusal("dive", "--somersaults", "1.5", "--twists", "5", "--l", "120")
+    assert err.startswith("divecore: error: 1.5 somersaults are fewer")
+    assert "2 somersaults;" in err and "(514XD)" not in err
+
+
+def test_half_twists_suggest_the_whole_ones_either_side():
+    err = _refusal("dive", "5133D")
+    assert err.startswith("divecore: error: 5133D: 1.5 twists") and "would work instead: 5132D; 5134D" in err
+
+
+def test_too_few_twists_for_the_nine_stage_dive():
+    err = _refusal("dive", "--twists", "1", "--mechanism", "nine-stage")
+    assert "--mechanism auto" in err and "3 twists" in err
+
+
+def test_a_shape_time_that_wobbles():
+    err = _refusal("dive", "513XD", "--shape-time", "100")
+    shape_time = float(re.search(r"--shape-time ([\d.]+) or less", err).group(1))
+    divecore.dive_from_code("513XD", 100, shape_time)
+
+
+def test_python_refusals_name_the_code():
+    with pytest.raises(divecore.DiveImpossible, match=r"^513XD: 1\.5 somersaults are fewer .* \(1\.6319\)"):
+        divecore.dive_from_code("513XD", 120)
+
+
+# --------------------------------------------------------------------------------------------------
 # 8. a dive longer than any real flight says so
 
 

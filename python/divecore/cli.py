@@ -221,17 +221,33 @@ def _dive_options(parser: argparse.ArgumentParser, defaults: bool = True) -> Non
 
 
 def _build(args: argparse.Namespace, **options):
-    """The dive of a FINA code, or of --somersaults and --twists."""
-    from .dives import build_dive
-    from .fina import dive_from_code
+    """The dive of a FINA code, or of --somersaults and --twists; a dive that cannot be built is
+    refused with what would work instead (values found by building them), and the code first."""
+    from ._advice import advise
+    from .dives import DiveImpossible, build_dive
+    from .fina import parse_code
 
+    fina = None
     if args.code is not None:
         if args.somersaults is not None or args.twists is not None:
             raise ValueError("give either a dive code or --somersaults/--twists, not both")
-        return dive_from_code(args.code, args.l, args.shape_time, **options)
-    somersaults = 1.5 if args.somersaults is None else args.somersaults
-    twists = 5 if args.twists is None else args.twists
-    return build_dive(somersaults, twists, args.l, args.shape_time, **options)
+        from .fina import dive_from_code
+
+        fina = parse_code(args.code)
+        attempt = lambda: dive_from_code(args.code, args.l, args.shape_time, **options)  # noqa: E731
+        somersaults, twists = fina.somersaults, fina.half_twists // 2
+    else:
+        somersaults = 1.5 if args.somersaults is None else args.somersaults
+        twists = 5 if args.twists is None else args.twists
+        attempt = lambda: build_dive(somersaults, twists, args.l, args.shape_time, **options)  # noqa: E731
+    try:
+        return attempt()
+    except DiveImpossible as error:
+        request = dict(somersaults=somersaults, twists=max(1, twists), l=args.l, shape_time=args.shape_time, **options)
+        advice = advise(error, build_dive, request, fina)
+        if not advice:
+            raise
+        raise DiveImpossible(f"{error}; {advice}") from None
 
 
 def build_parser() -> argparse.ArgumentParser:

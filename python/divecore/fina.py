@@ -81,4 +81,7 @@ def dive_from_code(code: str, l: float = 100.0, shape_time: float = 0.25, *, bod
     if fina.half_twists % 2:
         raise DiveImpossible(f"{fina.code}: {fina.twists:g} twists end facing the other way (L = (0, -l, 0)); the "
                              f"construction returns to the take-off state and builds whole twists only")
-    return build_dive(fina.somersaults, fina.half_twists // 2, l, shape_time, body=body, name=fina.code, **options)
+    try:
+        return build_dive(fina.somersaults, fina.half_twists // 2, l, shape_time, body=body, name=fina.code, **options)
+    except DiveImpossible as error:  # say which dive cannot be built
+        raise DiveImpossible(f"{fina.code}: {error}") from None
