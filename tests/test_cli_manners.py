@@ -54,7 +54,7 @@ def test_closed_pipe_is_quiet(argv):
 def test_pipe_closed_after_the_first_line():
     head = subprocess.Popen(["head", "-1"], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
     process = subprocess.run(divecore_command("scan", "e5", "-n", "50000", "--no-progress"), stdout=head.stdin,
-                             stderr=subprocess.PIPE, timeout=120)
+                             stderr=subprocess.PIPE, timeout=120, check=False)
     head.stdin.close()
     with head.stdout:
         assert head.stdout.read().decode() == "tau3,E5\n"
@@ -107,7 +107,7 @@ def test_ctrl_c_writes_the_part_done_and_says_partial(monkeypatch, tmp_path):
     _interrupt_scan(monkeypatch, 7)
     out = tmp_path / "e5.csv"
     status, stdout, stderr = call("scan", "e5", "-n", "100", "--out", str(out))
-    assert status == 130
+    assert status == 130 and stderr == ""
     assert stdout.startswith("interrupted: wrote 7 of 100 timings (partial") and str(out) in stdout
     rows = out.read_text().splitlines()
     assert rows[0] == "tau3,E5" and len(rows) == 8
@@ -140,7 +140,7 @@ def test_ctrl_c_before_anything_was_done_claims_nothing(monkeypatch, tmp_path):
 def test_out_is_checked_before_the_scan(tmp_path, monkeypatch, where, words):
     monkeypatch.setattr(divecore.scans, "scan_e5", lambda *a, **k: pytest.fail("the scan ran"))
     status, stdout, stderr = call("scan", "e5", "-n", "10", "--out", str(tmp_path / where))
-    assert status == 1 and words in stderr and stderr.count("\n") == 1
+    assert status == 1 and stdout == "" and words in stderr and stderr.count("\n") == 1
 
 
 @pytest.mark.skipif(os.geteuid() == 0, reason="root writes anywhere")
@@ -160,15 +160,13 @@ def _leftovers(directory, name):
 def test_atomic_write_keeps_the_old_file_on_failure(tmp_path):
     path = tmp_path / "data.csv"
     path.write_text("old\n")
-    with pytest.raises(OSError):
-        with _files.atomic_write(path) as f:
-            f.write("new, half")
-            raise OSError("disk full")
+    with pytest.raises(OSError), _files.atomic_write(path) as f:
+        f.write("new, half")
+        raise OSError("disk full")
     assert path.read_text() == "old\n" and _leftovers(tmp_path, "data.csv") == []
-    with pytest.raises(KeyboardInterrupt):
-        with _files.atomic_write(path) as f:
-            f.write("new, half")
-            raise KeyboardInterrupt
+    with pytest.raises(KeyboardInterrupt), _files.atomic_write(path) as f:
+        f.write("new, half")
+        raise KeyboardInterrupt
     assert path.read_text() == "old\n" and _leftovers(tmp_path, "data.csv") == []
     with _files.atomic_write(path) as f:
         f.write("new\n")
@@ -207,7 +205,8 @@ def test_a_file_size_limit_leaves_the_old_file(tmp_path):
     limit = ("import resource, runpy, sys; resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096)); "
              "sys.argv = ['divecore', 'scan', 'e5', '-n', '2000', '--out', sys.argv[1]]; "
              "runpy.run_module('divecore', run_name='__main__')")
-    result = subprocess.run([sys.executable, "-c", limit, str(out)], capture_output=True, text=True, timeout=120)
+    result = subprocess.run([sys.executable, "-c", limit, str(out)], capture_output=True, text=True, timeout=120,
+                            check=False)
     assert result.returncode == 1 and "divecore: error:" in result.stderr and "Traceback" not in result.stderr
     assert out.read_text() == "old\n" and _leftovers(tmp_path, "e5.csv") == []
 
@@ -278,6 +277,7 @@ def test_text_tables_fit_and_show_no_noise(argv):
 
 def test_every_kick_table_keeps_its_columns_and_rows():
     status, out, _ = call("table", "nine-stage")
+    assert status == 0
     for heading in ("E_i", "T_i", "Somersault rate", "Twist rate", "tau_i", "m_i", "n_i", "L_i(0)", "Orbit L_i(t)"):
         assert heading in out
     stage_rows = [line for line in out.splitlines() if re.match(r"\s+[1-9] \|", line)]
@@ -290,6 +290,7 @@ def test_dive_513XD_is_the_readme_block():
     block = text[text.index("$ divecore dive 513XD\n") + len("$ divecore dive 513XD\n"):]
     block = block[:block.index("```")]
     status, out, _ = call("dive", "513XD")
+    assert status == 0
     assert out == block
 
 

@@ -70,6 +70,5 @@ def atomic_write(path: str | os.PathLike, mode: str = "w", **options: Any) -> It
     """open(path, mode, **options) for writing, made atomic as `atomic_path` is."""
     if not any(c in mode for c in "wx") or "+" in mode:
         raise ValueError(f"mode = {mode!r}: atomic_write writes a new file ('w' or 'wb')")
-    with atomic_path(path) as temporary:
-        with open(temporary, mode.replace("x", "w"), **options) as f:
-            yield f
+    with atomic_path(path) as temporary, open(temporary, mode.replace("x", "w"), **options) as f:
+        yield f

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import os
 import sys
 
@@ -234,12 +235,12 @@ def _build(args: argparse.Namespace, **options):
         from .fina import dive_from_code
 
         fina = parse_code(args.code)
-        attempt = lambda: dive_from_code(args.code, args.l, args.shape_time, **options)  # noqa: E731
+        attempt = functools.partial(dive_from_code, args.code, args.l, args.shape_time, **options)
         somersaults, twists = fina.somersaults, fina.half_twists // 2
     else:
         somersaults = 1.5 if args.somersaults is None else args.somersaults
         twists = 5 if args.twists is None else args.twists
-        attempt = lambda: build_dive(somersaults, twists, args.l, args.shape_time, **options)  # noqa: E731
+        attempt = functools.partial(build_dive, somersaults, twists, args.l, args.shape_time, **options)
     try:
         return attempt()
     except DiveImpossible as error:
