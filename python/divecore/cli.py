@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import functools
+import os
 import sys
 
 from ._core import __version__
@@ -81,12 +83,28 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {_one_line(message)}\n")
 
 
-def _scan(args: argparse.Namespace) -> str:
+def _show_progress(args: argparse.Namespace) -> bool:
+    """--progress / --no-progress, else a bar only when stderr is a terminal (none in logs)."""
+    if args.progress is not None:
+        return args.progress
+    return sys.stderr.isatty()
+
+
+class _Outcome:
+    """What a command prints on stdout, a line for stderr, and its exit status."""
+
+    def __init__(self, text: str, message: str = "", status: int = 0):
+        self.text, self.message, self.status = text, message, status
+
+
+def _scan(args: argparse.Namespace):
     import time
 
     import numpy as np
 
+    from ._files import atomic_write, check_writable
     from .scans import scan_e5
+    from .tables import counted
 
     if not 1 <= args.n <= 10**9:
         raise ValueError(f"-n = {args.n} is outside [1, 1e9]")
@@ -94,9 +112,11 @@ def _scan(args: argparse.Namespace) -> str:
         raise ValueError(f"--to = {args.to} is below --from = {getattr(args, 'from')}")
     if getattr(args, "from") < 0:
         raise ValueError(f"--from = {getattr(args, 'from')} is outside [0, inf) (a time in s)")
+    if args.out:
+        check_writable(args.out)  # before the work, not after it
     taus = np.linspace(getattr(args, "from"), args.to, args.n)
     started = time.monotonic()
-    show = not args.quiet
+    show = _show_progress(args) and not args.quiet
 
     def progress(done: int, total: int) -> None:
         if not show:
@@ -113,17 +133,29 @@ def _scan(args: argparse.Namespace) -> str:
     if show:
         print(file=sys.stderr)
     done = result.count
-    if not result.completed:
-        print(f"divecore: interrupted after {done} of {args.n} timings; writing those", file=sys.stderr)
+    if not result.completed and done == 0:
+        return _Outcome("", "divecore: interrupted before the first timings were done: nothing written", 130)
     lines = ["tau3,E5"] + [f"{t!r},{e!r}" for t, e in zip(taus[:done].tolist(), result.energy[:done].tolist())]
     text = "\n".join(lines) + "\n"
-    if args.out:
-        with open(args.out, "w") as f:
+    energies = result.energy[:done]
+    finite = np.flatnonzero(np.isfinite(energies))
+    best = int(finite[np.argmax(energies[finite])]) if finite.size else None
+    maximum = (f"maximum E5 = {energies[best]:.6f} J at tau3 = {taus[best]:.6f} s" if best is not None
+               else "no finite E5")
+    if result.completed:
+        if not args.out:
+            return text.rstrip("\n")
+        with atomic_write(args.out, "w") as f:
             f.write(text)
-        best = int(np.nanargmax(result.energy[:done])) if done else 0
-        return (f"wrote {done} timings to {args.out}; maximum E5 = {result.energy[best]:.6f} J "
-                f"at tau3 = {taus[best]:.6f} s")
-    return text.rstrip("\n")
+        return f"wrote {counted(done, 'timing')} to {args.out}; {maximum}"
+    # Ctrl-C: the timings done are kept and said to be partial; exit status 130 as for SIGINT.
+    partial = f"of {args.n} timings (partial: tau3 up to {taus[done - 1]:.6f} s)"
+    if not args.out:
+        return _Outcome(text.rstrip("\n"), f"divecore: interrupted: printed {done} {partial}; {maximum} over those",
+                        130)
+    with atomic_write(args.out, "w") as f:
+        f.write(text)
+    return _Outcome(f"interrupted: wrote {done} {partial} to {args.out}; {maximum} over those", "", 130)
 
 
 def _plot(args: argparse.Namespace) -> str:
@@ -136,6 +168,12 @@ def _plot(args: argparse.Namespace) -> str:
     if args.name not in plots.FIGURES:
         raise ValueError(f"figure {args.name!r} is not one of {', '.join(plots.FIGURES)}")
     out = args.out or f"{args.name}.png"
+    suffix = os.path.splitext(out)[1].lower().lstrip(".")
+    if suffix not in plots.FORMATS:
+        raise ValueError(f"--out {out!r}: the format .{suffix} is not one of .png, .pdf, .svg")
+    from ._files import atomic_path, check_writable
+
+    check_writable(out)
     options = {k: v for k, v in (("somersaults", args.somersaults), ("twists", args.twists), ("l", args.l),
                                   ("shape_time", args.shape_time)) if v is not None}
     import inspect
@@ -146,17 +184,24 @@ def _plot(args: argparse.Namespace) -> str:
     for key in options:
         if key not in accepted:
             raise ValueError(f"figure {args.name} takes no --{key.replace('_', '-')}")
-    plots.render(args.name, out, dpi=args.dpi, **options)
+    with atomic_path(out) as temporary:
+        plots.render(args.name, temporary, dpi=args.dpi, **options)
     return f"wrote {out}"
 
 
 def _animate(args: argparse.Namespace) -> str:
+    from ._files import atomic_path, check_writable
     from .plots import animation
 
+    if args.out:
+        animation._suffix(args.out)
+        check_writable(args.out)
     body = _body(args)
     dive = _build(args, mechanism=args.mechanism, body=body)
     out = args.out or f"{dive.name or 'dive'}.gif"
-    animation.animate(dive, out, fps=args.fps, speed=args.speed, size=(args.size, args.size), body=body)
+    check_writable(out)
+    with atomic_path(out) as temporary:
+        animation.animate(dive, temporary, fps=args.fps, speed=args.speed, size=(args.size, args.size), body=body)
     return f"wrote {out} ({dive.total_time / args.speed:.2f} s at {args.fps:g} frames per second)"
 
 
@@ -177,17 +222,33 @@ def _dive_options(parser: argparse.ArgumentParser, defaults: bool = True) -> Non
 
 
 def _build(args: argparse.Namespace, **options):
-    """The dive of a FINA code, or of --somersaults and --twists."""
-    from .dives import build_dive
-    from .fina import dive_from_code
+    """The dive of a FINA code, or of --somersaults and --twists; a dive that cannot be built is
+    refused with what would work instead (values found by building them), and the code first."""
+    from ._advice import advise
+    from .dives import DiveImpossible, build_dive
+    from .fina import parse_code
 
+    fina = None
     if args.code is not None:
         if args.somersaults is not None or args.twists is not None:
             raise ValueError("give either a dive code or --somersaults/--twists, not both")
-        return dive_from_code(args.code, args.l, args.shape_time, **options)
-    somersaults = 1.5 if args.somersaults is None else args.somersaults
-    twists = 5 if args.twists is None else args.twists
-    return build_dive(somersaults, twists, args.l, args.shape_time, **options)
+        from .fina import dive_from_code
+
+        fina = parse_code(args.code)
+        attempt = functools.partial(dive_from_code, args.code, args.l, args.shape_time, **options)
+        somersaults, twists = fina.somersaults, fina.half_twists // 2
+    else:
+        somersaults = 1.5 if args.somersaults is None else args.somersaults
+        twists = 5 if args.twists is None else args.twists
+        attempt = functools.partial(build_dive, somersaults, twists, args.l, args.shape_time, **options)
+    try:
+        return attempt()
+    except DiveImpossible as error:
+        request = dict(somersaults=somersaults, twists=max(1, twists), l=args.l, shape_time=args.shape_time, **options)
+        advice = advise(error, build_dive, request, fina)
+        if not advice:
+            raise
+        raise DiveImpossible(f"{error}; {advice}") from None
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -239,8 +300,8 @@ def build_parser() -> argparse.ArgumentParser:
         "scan",
         help="scan a kick timing on all cores: e5 is E_5 against the time tau_3 in stage 3 (fig:E5tk, fig:E5slow)",
         description="E_5 (J) against tau_3 (s): after the LU move (or kick) from pure somersault, the DU rest "
-        "for tau_3, then the HL move (or kick). Writes CSV (tau3,E5); a progress bar goes to stderr; Ctrl-C "
-        "stops and keeps the timings done.",
+        "for tau_3, then the HL move (or kick). Writes CSV (tau3,E5); a progress bar goes to a terminal's stderr; "
+        "Ctrl-C stops, keeps the timings done, says they are partial and exits with status 130.",
     )
     scan.add_argument("what", choices=["e5"], help="which scan")
     scan.add_argument("--from", type=_finite, default=0.0, help="first tau_3 in s (default 0)")
@@ -254,8 +315,11 @@ def build_parser() -> argparse.ArgumentParser:
                       help="duration of each realistic arm move in s (default 0.25)")
     scan.add_argument("--threads", type=_positive(int), default=None, help="threads (default: all cores)")
     scan.add_argument("--rtol", type=_positive(float), default=1e-10, help="integration tolerance (default 1e-10)")
-    scan.add_argument("--out", help="write the CSV to this file instead of stdout")
-    scan.add_argument("--quiet", action="store_true", help="no progress bar")
+    scan.add_argument("--out", help="write the CSV to this file instead of stdout (checked before the scan; "
+                      "written whole or not at all)")
+    scan.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                      help="a progress bar on stderr (default: only when stderr is a terminal)")
+    scan.add_argument("--quiet", action="store_true", help="no progress bar (as --no-progress)")
     _body_option(scan)
     scan.set_defaults(run=_scan)
 
@@ -293,10 +357,31 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _quiet_stdout() -> None:
+    """After a broken pipe: stdout to /dev/null, so that Python's flush at exit has nowhere to fail."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):  # stdout without a file descriptor (e.g. captured by a test)
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
-        print(args.run(args))
+        outcome = args.run(args)
+        if not isinstance(outcome, _Outcome):
+            outcome = _Outcome(outcome)
+        if outcome.text or not outcome.message:
+            print(outcome.text)
+        sys.stdout.flush()
+        if outcome.message:
+            print(outcome.message, file=sys.stderr)
+        return outcome.status
+    except BrokenPipeError:  # the reader went away (divecore ... | head): stop quietly, as Unix tools do
+        _quiet_stdout()
+        return 141  # 128 + SIGPIPE, what a shell reports for a tool the signal ended
     except (ValueError, TypeError, RuntimeError, ImportError, OSError) as error:
         message = _one_line(str(error)) if str(error) else type(error).__name__
         print(f"divecore: error: {message}", file=sys.stderr)
@@ -307,5 +392,3 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("divecore: interrupted", file=sys.stderr)
         return 130
-    return 0
-

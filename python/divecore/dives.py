@@ -11,9 +11,14 @@ from typing import Any
 from . import _checks, _core
 from ._core import DiveImpossible
 from .body import BodyLike, resolve_body
-from .tables import Column, Table
+from .tables import Column, Table, counted
 
 __all__ = ["DiveImpossible", "DiveResult", "build_dive", "kick_timing_energies"]
+
+#: The longest time in the air (s) a dive gets without a warning: the flight of a 10 m platform
+#: dive, t = (v + sqrt(v^2 + 2 g H)) / g with a take-off speed v ~ 3-4 m/s and a drop of the centre
+#: of mass H ~ 11 m (g = 9.81 m/s^2), is 1.8-2.0 s (the paper: about 1.5-1.6 s of it twisting).
+FLIGHT_TIME_LIMIT = 2.0
 
 
 _COLUMNS = [
@@ -86,6 +91,17 @@ class DiveResult:
     )
 
     @property
+    def warnings(self) -> list[str]:
+        """What makes this dive unlike a real one, in words (empty for the 513XD): a time in the air
+        above FLIGHT_TIME_LIMIT, longer than a 10 m platform dive's flight."""
+        out = []
+        if self.total_time > FLIGHT_TIME_LIMIT:
+            out.append(f"{self.total_time:.5g} s in the air: longer than the flight of a 10 m platform dive, about "
+                       f"1.8-{FLIGHT_TIME_LIMIT:.1f} s (t = (v + sqrt(v^2 + 2 g H))/g with take-off v = 3-4 m/s, "
+                       f"H = 11 m); a larger l makes the dive shorter")
+        return out
+
+    @property
     def areas(self) -> dict[str, float]:
         """fig:areas: A_2 .. A_8 (A_6 = A_4, A_7 = A_3, A_8 = A_2 by symmetry)."""
         return {f"A{k + 1}": s.area for k, s in enumerate(self.summaries) if 1 <= k <= 7}
@@ -114,8 +130,8 @@ class DiveResult:
         """tab:513XD for this dive (tab:5stage's layout for a 5-stage dive)."""
         s = self.summary
         title = (
-            f"{self.name + ': ' if self.name else ''}{self.somersaults:g} somersaults, "
-            f"{self.twists} twist{'' if self.twists == 1 else 's'}, "
+            f"{self.name + ': ' if self.name else ''}{counted(self.somersaults, 'somersault')}, "
+            f"{counted(self.twists, 'twist')}, "
             f"l = {self.l:g} kg m^2/s, tau_shape = {self.shape_time:g} s"
         )
         totals = {
@@ -141,7 +157,7 @@ class DiveResult:
             choice,
             f"{s.dynamic_phase:.2f} - {s.area / self.l**2:.2f} = 2 pi x {s.somersaults:.2f} somersaults; "
             f"T_i of a move is tau_i / n_i.",
-        ]
+        ] + [f"warning: {w}" for w in self.warnings]
         meta = {"l": self.l, "shape_time": self.shape_time, "somersaults": self.somersaults, "twists": self.twists}
         return Table(title, _COLUMNS, self.rows(), totals=totals, meta=meta, notes=notes)
 
@@ -174,6 +190,7 @@ class DiveResult:
             "period5": self.period5,
             "energy5": self.energy5,
             "checks": self.checks,
+            "warnings": self.warnings,
             "stages": stages,
         }
 
@@ -200,7 +217,7 @@ class DiveResult:
         return self.to_text()
 
     def __repr__(self) -> str:
-        return (f"DiveResult({self.somersaults:g} somersaults, {self.twists} twists, l={self.l:g}, "
+        return (f"DiveResult({counted(self.somersaults, 'somersault')}, {counted(self.twists, 'twist')}, l={self.l:g}, "
                 f"shape_time={self.shape_time:g}, total_time={self.total_time:.4f})")
 
 

@@ -38,8 +38,8 @@ class FinaCode:
         return self.half_twists / 2
 
     def describe(self) -> str:
-        return (f"{self.code}: {self.direction} {self.somersaults:g} somersaults with {self.twists:g} twists, "
-                f"{self.position} position")
+        return (f"{self.code}: {self.direction} {self.somersaults:g} somersault{'' if self.somersaults == 1 else 's'} "
+                f"with {self.twists:g} twist{'' if self.twists == 1 else 's'}, {self.position} position")
 
 
 _CODE = re.compile(r"^5([1-4])([1-9])([0-9X])([A-D])$")
@@ -83,4 +83,7 @@ def dive_from_code(code: str, l: float = 100.0, shape_time: float = 0.25, *, bod
     if fina.half_twists % 2:
         raise DiveImpossible(f"{fina.code}: {fina.twists:g} twists end facing the other way (L = (0, -l, 0)); the "
                              f"construction returns to the take-off state and builds whole twists only")
-    return build_dive(fina.somersaults, fina.half_twists // 2, l, shape_time, body=body, name=fina.code, **options)
+    try:
+        return build_dive(fina.somersaults, fina.half_twists // 2, l, shape_time, body=body, name=fina.code, **options)
+    except DiveImpossible as error:  # say which dive cannot be built
+        raise DiveImpossible(f"{fina.code}: {error}") from None
