@@ -9,6 +9,9 @@
 #include <divecore/divecore.hpp>
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <type_traits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -147,6 +150,153 @@ inline const char* region_name(divecore::Region r) {
   }
   return "";
 }
+
+// --- pickling --------------------------------------------------------------------------------
+
+/// A pickle at every protocol, and a __setstate__ that refuses an object already built.
+///
+/// At protocols 0 and 1 Python rebuilds an object through copyreg._reconstructor and
+/// object.__new__, which gives a pybind11 instance no C++ value (and the interpreter aborts in
+/// __setstate__); the reduction of protocol 2 (copyreg.__newobj__, then __setstate__) is valid at
+/// every protocol, so __reduce_ex__ always gives that one. pybind11 ignores a second __init__ or
+/// __setstate__ on a built object without a word; here the state is checked all the same and a good
+/// one is a TypeError (pickle and copy call __setstate__ only on the object they have just made).
+template <class Class>
+Class& pickle_at_every_protocol(Class& cls) {
+  using T = typename Class::type;
+  cls.def("__reduce_ex__", [](py::object self, int protocol) {
+    return py::module_::import("builtins").attr("object").attr("__reduce_ex__")(self, std::max(protocol, 2));
+  }, "protocol"_a);
+  const py::object build = cls.attr("__setstate__");
+  const std::string name = py::str(cls.attr("__name__"));
+  py::setattr(cls, "__setstate__", py::cpp_function([build, name](py::object self, py::object state) {
+    // As pybind11's own check before a constructor: made by __new__ (what pickle and copy do) or built.
+    auto* instance = reinterpret_cast<py::detail::instance*>(self.ptr());
+    const bool built = instance->get_value_and_holder(py::detail::get_type_info(typeid(T)), true).instance_registered();
+    if (built) {
+      // The state is checked all the same (a corrupted one says what is wrong with it), on a new object.
+      py::object fresh = self.get_type().attr("__new__")(self.get_type());
+      build(fresh, state);
+      throw py::type_error(name + ".__setstate__: this " + name + " is already built; __setstate__ only fills one that pickle or copy made with __new__");
+    }
+    build(self, state);
+  }, py::name("setstate"), py::is_method(cls), "state"_a));  // not named __setstate__: pybind11 would make it a constructor
+  return cls;
+}
+
+template <class T>
+struct is_vector : std::false_type {};
+template <class V>
+struct is_vector<std::vector<V>> : std::true_type {};
+
+/// What a field of a pickled state must be, for the error message.
+template <class T>
+std::string expected() {
+  if constexpr (std::is_same_v<T, double>) return "a real number";
+  else if constexpr (std::is_integral_v<T>) return "a whole number";
+  else if constexpr (std::is_same_v<T, std::string>) return "a str";
+  else if constexpr (std::is_same_v<T, Eigen::Vector3d>) return "3 real numbers";
+  else if constexpr (std::is_same_v<T, Eigen::Vector4d>) return "4 real numbers";
+  else if constexpr (std::is_same_v<T, Eigen::Matrix3d>) return "a 3 x 3 array of real numbers";
+  else if constexpr (std::is_same_v<T, std::vector<double>>) return "a list of real numbers";
+  else if constexpr (std::is_same_v<T, std::vector<std::string>>) return "a list of str";
+  else if constexpr (std::is_same_v<T, std::vector<std::pair<double, double>>>) return "a list of (lower, upper) pairs";
+  else if constexpr (is_vector<T>::value) return "a list of " + std::string(py::str(py::type::of<typename T::value_type>().attr("__name__")));
+  else return "a " + std::string(py::str(py::type::of<T>().attr("__name__")));
+}
+
+/// The fields of a pickled state, read in order by __setstate__: a state that is not a tuple is a
+/// TypeError, a tuple of the wrong length a ValueError, a field of the wrong type a TypeError and a
+/// value outside its range a ValueError, each naming the class ("Dive.__setstate__: ..."), so that
+/// a corrupted state never makes an object.
+class StateReader {
+ public:
+  StateReader(const std::string& fn, const py::handle& state, std::size_t count) : fn_(fn) {
+    if (!py::isinstance<py::tuple>(state)) {
+      throw py::type_error(fn_ + ": the state must be a tuple of " + std::to_string(count) +
+                           " items (as __getstate__ returns), got " + type_name(state));
+    }
+    items_ = py::reinterpret_borrow<py::tuple>(state);
+    if (items_.size() != count) {
+      throw py::value_error(fn_ + ": the state has " + std::to_string(items_.size()) + " items, not " +
+                            std::to_string(count) + " (as __getstate__ returns)");
+    }
+  }
+
+  /// "Class.__setstate__" for messages and for the core's checks.
+  const char* fn() const { return fn_.c_str(); }
+
+  /// The next field as T (a class, a vector of classes or a value), a TypeError if it is not one.
+  template <class T>
+  T next(const char* field) {
+    py::handle item = items_[index_++];
+    try {
+      if constexpr (std::is_same_v<T, double>) {
+        // A bool or text is no number (pybind11 would turn True into 1.0).
+        if (py::isinstance<py::bool_>(item)) throw py::cast_error("");
+      }
+      return item.cast<T>();
+    } catch (const py::cast_error&) {
+      throw py::type_error(fn_ + ": " + field + " must be " + expected<T>() + ", got " + type_name(item));
+    } catch (const py::reference_cast_error&) {  // None for a class (pybind11 would try another overload)
+      throw py::type_error(fn_ + ": " + field + " must be " + expected<T>() + ", got " + type_name(item));
+    }
+  }
+  /// The next field: a nested tuple of `count` items (e.g. the dive's request).
+  StateReader tuple(const char* field, std::size_t count) {
+    return StateReader(fn_ + ": " + field, items_[index_++], count);
+  }
+  /// A finite real number in [lowest, inf) (lowest = -inf: any finite number).
+  double finite(const char* field, double lowest = -std::numeric_limits<double>::infinity()) {
+    const double v = next<double>(field);
+    divecore::detail::require_finite(fn(), field, v);
+    divecore::detail::require_in(v >= lowest, fn(), field, v, ("[" + divecore::detail::format_value(lowest) + ", inf)").c_str());
+    return v;
+  }
+  /// A real number in [0, inf], infinity allowed (a period off the twisting cycle).
+  double nonnegative_or_infinite(const char* field) {
+    const double v = next<double>(field);
+    divecore::detail::require_in(v >= 0, fn(), field, v, "[0, inf]");
+    return v;
+  }
+  /// A whole number in [lowest, inf).
+  template <class Int = int>
+  Int whole(const char* field, Int lowest = 0) {
+    const Int v = next<Int>(field);
+    DIVECORE_REQUIRE_IN(v >= lowest, fn(), std::string(field) + " = " + std::to_string(v) + " is outside [" +
+                                            std::to_string(lowest) + ", inf)");
+    return v;
+  }
+  /// A vector (Eigen::Vector3d, Vector4d, Matrix3d) of finite entries.
+  template <class V>
+  V finite_vector(const char* field) {
+    const V v = next<V>(field);
+    divecore::detail::require_finite_vector(fn(), field, Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()));
+    return v;
+  }
+  /// Checks that hold between fields: a ValueError "fn: what" unless ok.
+  void require(bool ok, const std::string& what) const { DIVECORE_REQUIRE(ok, fn(), what); }
+  /// f(), with a std::exception from the core (a name not of its vocabulary) prefixed by fn.
+  template <class F>
+  auto named(F&& f) const {
+    try {
+      return f();
+    } catch (const py::builtin_exception&) {
+      throw;  // already a TypeError or ValueError naming the class
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(fn_ + ": " + e.what());
+    }
+  }
+
+ private:
+  static std::string type_name(const py::handle& h) {
+    return std::string(py::str(py::type::of(h).attr("__name__")));
+  }
+
+  std::string fn_;
+  py::tuple items_;
+  std::size_t index_ = 0;
+};
 
 
 void bind_dynamics(py::module_& m);

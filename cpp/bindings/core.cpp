@@ -14,6 +14,32 @@ std::vector<divecore::ShapeRange> to_ranges(const std::optional<std::vector<std:
   return out;
 }
 
+/// A RigidOrbit and the arguments it was built from: the orbit keeps only what it derives from them,
+/// and a pickle rebuilds it from these, so exactly.
+class Orbit : public divecore::RigidOrbit {
+ public:
+  struct Origin {
+    Eigen::Matrix3d inertia;
+    bool by_energy = false;
+    Eigen::Vector3d L0 = Eigen::Vector3d::Zero();  ///< RigidOrbit(inertia, L0)
+    double energy = 0, l = 0, c = 0;               ///< RigidOrbit::from_energy(inertia, energy, l, c, s)
+    int s = 1;
+  };
+
+  Orbit(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& L0) : RigidOrbit(inertia, L0), origin_{inertia, false, L0} {}
+
+  static Orbit from_energy(const Eigen::Matrix3d& inertia, double energy, double l, double c, int s) {
+    return Orbit(RigidOrbit::from_energy(inertia, energy, l, c, s), Origin{inertia, true, Eigen::Vector3d::Zero(), energy, l, c, s});
+  }
+
+  const Origin& origin() const { return origin_; }
+
+ private:
+  Orbit(const RigidOrbit& orbit, const Origin& origin) : RigidOrbit(orbit), origin_(origin) {}
+
+  Origin origin_;
+};
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -50,8 +76,8 @@ PYBIND11_MODULE(_core, m) {
   }, "u"_a, "m"_a, "Jacobi elliptic functions (sn, cn, dn, ph) of (u, m), m in [0, 1]; ph is the amplitude.");
 
   // --- body model ---------------------------------------------------------------------------
-  py::class_<divecore::Segment>(m, "Segment", "A rigid segment and the joint that hangs it on its parent (sec:model).")
-      .def(py::init([](std::string name, double mass, const Eigen::Matrix3d& inertia, int parent,
+  py::class_<divecore::Segment> segment(m, "Segment", "A rigid segment and the joint that hangs it on its parent (sec:model).");
+  segment.def(py::init([](std::string name, double mass, const Eigen::Matrix3d& inertia, int parent,
                        const Eigen::Vector3d& joint_on_parent, const Eigen::Vector3d& joint_on_self,
                        const Eigen::Vector3d& axis, double direction, int coordinate) {
              divecore::Segment s{std::move(name), mass, inertia, parent, joint_on_parent,
@@ -79,14 +105,25 @@ PYBIND11_MODULE(_core, m) {
             return py::make_tuple(s.name, s.mass, s.inertia, s.parent, s.joint_on_parent, s.joint_on_self, s.axis,
                                   s.direction, s.coordinate);
           },
-          [](const py::tuple& t) {
-            return divecore::Segment{t[0].cast<std::string>(), t[1].cast<double>(), t[2].cast<Eigen::Matrix3d>(),
-                                     t[3].cast<int>(), t[4].cast<Eigen::Vector3d>(), t[5].cast<Eigen::Vector3d>(),
-                                     t[6].cast<Eigen::Vector3d>(), t[7].cast<double>(), t[8].cast<int>()};
+          [](const py::object& state) {
+            StateReader t("Segment.__setstate__", state, 9);
+            divecore::Segment s;
+            s.name = t.next<std::string>("name");
+            s.mass = t.next<double>("mass");
+            s.inertia = t.next<Eigen::Matrix3d>("inertia");
+            s.parent = t.next<int>("parent");
+            s.joint_on_parent = t.next<Eigen::Vector3d>("joint_on_parent");
+            s.joint_on_self = t.next<Eigen::Vector3d>("joint_on_self");
+            s.axis = t.next<Eigen::Vector3d>("axis");
+            s.direction = t.next<double>("direction");
+            s.coordinate = t.next<int>("coordinate");
+            divecore::check_segment(s);  // as the constructor does
+            return s;
           }));
+  pickle_at_every_protocol(segment);
 
-  py::class_<divecore::Body>(m, "Body", "The athlete as a tree of rigid segments (sec:model).")
-      .def(py::init([](std::vector<divecore::Segment> segments, std::vector<std::string> coordinates,
+  py::class_<divecore::Body> body(m, "Body", "The athlete as a tree of rigid segments (sec:model).");
+  body.def(py::init([](std::vector<divecore::Segment> segments, std::vector<std::string> coordinates,
                        const std::optional<std::vector<std::pair<double, double>>>& ranges) {
              return divecore::Body(std::move(segments), std::move(coordinates), to_ranges(ranges));
            }),
@@ -193,11 +230,14 @@ PYBIND11_MODULE(_core, m) {
                         for (const auto& r : b.ranges()) ranges.emplace_back(r.lower, r.upper);
                         return py::make_tuple(b.segments(), b.coordinates(), ranges);
                       },
-                      [](const py::tuple& t) {
-                        return divecore::Body(t[0].cast<std::vector<divecore::Segment>>(),
-                                              t[1].cast<std::vector<std::string>>(),
-                                              to_ranges(t[2].cast<std::vector<std::pair<double, double>>>()));
+                      [](const py::object& state) {
+                        StateReader t("Body.__setstate__", state, 3);
+                        auto segments = t.next<std::vector<divecore::Segment>>("segments");
+                        auto coordinates = t.next<std::vector<std::string>>("coordinates");
+                        auto ranges = t.next<std::vector<std::pair<double, double>>>("ranges");
+                        return divecore::Body(std::move(segments), std::move(coordinates), to_ranges(ranges));
                       }));
+  pickle_at_every_protocol(body);
 
   m.def("abduction_inertia", [](const divecore::Body& body, py::object left, py::object right) {
     const divecore::AbductionModel model(body);
@@ -242,14 +282,13 @@ PYBIND11_MODULE(_core, m) {
     return elementwise<2>("solid_angle", [&inertia](double energy, double momentum) { return divecore::solid_angle(inertia, energy, momentum); },
                           {{"energy", e}, {"l", l}});
   }, "inertia"_a, "energy"_a, "l"_a, "S(E / l^2, I) of eq:S for momentum l; energy and l broadcast.");
-  py::class_<divecore::RigidOrbit>(m, "RigidOrbit",
-                                   "The rigid body's orbit through L0 at t = 0, exact in Jacobi elliptic functions "
-                                   "(eq:Lorbit, eq:Lsol, eq:tk).")
-      .def(py::init<const Eigen::Matrix3d&, const Eigen::Vector3d&>(), "inertia"_a, "L0"_a)
-      .def_static("from_energy", &divecore::RigidOrbit::from_energy, "inertia"_a, "energy"_a, "l"_a, "c"_a = 0.0,
-                  "s"_a = 1,
+  py::class_<Orbit> orbit(m, "RigidOrbit",
+                          "The rigid body's orbit through L0 at t = 0, exact in Jacobi elliptic functions "
+                          "(eq:Lorbit, eq:Lsol, eq:tk).");
+  orbit.def(py::init<const Eigen::Matrix3d&, const Eigen::Vector3d&>(), "inertia"_a, "L0"_a)
+      .def_static("from_energy", &Orbit::from_energy, "inertia"_a, "energy"_a, "l"_a, "c"_a = 0.0, "s"_a = 1,
                   "The orbit R_p L(t; E, I, c) of eq:Lorbit by energy E, momentum l, phase shift c and sense s.")
-      .def("__call__", [](const divecore::RigidOrbit& orbit, py::object t) {
+      .def("__call__", [](const Orbit& orbit, py::object t) {
         const Broadcast b = broadcast("RigidOrbit", {{"t", t}});
         Array out = b.output({3});
         double* o = out.mutable_data();
@@ -258,7 +297,7 @@ PYBIND11_MODULE(_core, m) {
       }, "t"_a, "L(t) in the body frame; t broadcasts, the result has shape t.shape + (3,).")
       .def_property_readonly("energy", &divecore::RigidOrbit::energy)
       .def_property_readonly("momentum", &divecore::RigidOrbit::momentum)
-      .def_property_readonly("region", [](const divecore::RigidOrbit& o) { return region_name(o.region()); })
+      .def_property_readonly("region", [](const Orbit& o) { return region_name(o.region()); })
       .def_property_readonly("resting", &divecore::RigidOrbit::resting)
       .def_property_readonly("parameter", &divecore::RigidOrbit::parameter)
       .def_property_readonly("frequency", &divecore::RigidOrbit::frequency)
@@ -267,7 +306,33 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("period", &divecore::RigidOrbit::period)
       .def_property_readonly("solid_angle", &divecore::RigidOrbit::solid_angle)
       .def_property_readonly("principal_rotation", &divecore::RigidOrbit::principal_rotation)
-      .def_property_readonly("principal_moments", &divecore::RigidOrbit::principal_moments);
+      .def_property_readonly("principal_moments", &divecore::RigidOrbit::principal_moments)
+      // Pickled as it was built, ('L0', I, L0) or ('energy', I, E, l, c, s), and rebuilt the same
+      // way: bit for bit the same orbit, and a state is checked as the arguments are.
+      .def(py::pickle(
+          [](const Orbit& o) -> py::tuple {
+            const Orbit::Origin& g = o.origin();
+            if (g.by_energy) return py::make_tuple("energy", g.inertia, g.energy, g.l, g.c, g.s);
+            return py::make_tuple("L0", g.inertia, g.L0);
+          },
+          [](const py::object& state) {
+            const char* fn = "RigidOrbit.__setstate__";
+            const bool tagged = py::isinstance<py::tuple>(state) && py::len(state) > 0 && py::isinstance<py::str>(state[py::int_(0)]);
+            const std::string tag = tagged ? state[py::int_(0)].cast<std::string>() : "";
+            if (tag == "energy") {
+              StateReader t(fn, state, 6);
+              t.next<std::string>("form");
+              const auto inertia = t.next<Eigen::Matrix3d>("inertia");
+              const double energy = t.next<double>("energy"), l = t.next<double>("l"), c = t.next<double>("c");
+              return Orbit::from_energy(inertia, energy, l, c, t.next<int>("s"));
+            }
+            DIVECORE_REQUIRE(!tagged || tag == "L0", fn, "the state's form '" + tag + "' is not one of L0, energy");
+            StateReader t(fn, state, 3);
+            t.next<std::string>("form");  // a TypeError unless it is text
+            const auto inertia = t.next<Eigen::Matrix3d>("inertia");
+            return Orbit(inertia, t.next<Eigen::Vector3d>("L0"));
+          }));
+  pickle_at_every_protocol(orbit);
 
   bind_dynamics(m);
   bind_scan(m);
