@@ -31,11 +31,111 @@ py::dict summary_dict(const divecore::StageSummary& s) {
                   "rhs_calls"_a = s.rhs_calls);
 }
 
+divecore::StageKind stage_kind(const StateReader& t, const std::string& name) {
+  for (auto k : {divecore::StageKind::rest, divecore::StageKind::move, divecore::StageKind::kick}) {
+    if (name == divecore::kind_name(k)) return k;
+  }
+  t.require(false, "kind = '" + name + "' is not one of rest, move, kick");
+  return divecore::StageKind::rest;
+}
+
+// Pickled states: every field, so that a summary or a dive comes back bit for bit; read back
+// through StateReader, with the values checked as the core would produce them.
+
+py::tuple summary_state(const divecore::StageSummary& s) {
+  return py::make_tuple(s.code, divecore::kind_name(s.kind), s.duration, s.start, s.end, s.start_orientation,
+                        s.end_orientation, s.start_energy, s.end_energy, s.energy, s.dynamic_phase, s.area, s.somersaults,
+                        s.twists, s.period, s.rhs_calls);
+}
+
+divecore::StageSummary summary_from(StateReader& t) {
+  divecore::StageSummary s;
+  s.code = t.next<std::string>("code");
+  s.kind = stage_kind(t, t.next<std::string>("kind"));
+  s.duration = t.finite("duration", 0);
+  s.start = t.finite_vector<Eigen::Vector3d>("start");
+  s.end = t.finite_vector<Eigen::Vector3d>("end");
+  s.start_orientation = t.finite_vector<Eigen::Vector4d>("start_orientation");
+  s.end_orientation = t.finite_vector<Eigen::Vector4d>("end_orientation");
+  s.start_energy = t.finite("start_energy");
+  s.end_energy = t.finite("end_energy");
+  s.energy = t.finite("energy");
+  s.dynamic_phase = t.finite("dynamic_phase");
+  s.area = t.finite("area");
+  s.somersaults = t.finite("somersaults");
+  s.twists = t.finite("twists");
+  s.period = t.nonnegative_or_infinite("period");
+  s.rhs_calls = t.whole<long>("rhs_calls");
+  return s;
+}
+
+divecore::SequenceSummary sequence_from(StateReader& t) {
+  divecore::SequenceSummary s;
+  s.stages = t.next<std::vector<divecore::StageSummary>>("stages");
+  s.duration = t.finite("duration", 0);
+  s.dynamic_phase = t.finite("dynamic_phase");
+  s.area = t.finite("area");
+  s.somersaults = t.finite("somersaults");
+  s.twists = t.finite("twists");
+  s.rhs_calls = t.whole<long>("rhs_calls");
+  s.end = t.finite_vector<Eigen::Vector3d>("end");
+  s.end_orientation = t.finite_vector<Eigen::Vector4d>("end_orientation");
+  return s;
+}
+
+/// A Dive from its state: the request checked as build_dive checks it, the stages and their
+/// summaries as many as the mechanism built (9 or 5) and in the same order.
+divecore::Dive dive_from(const py::object& state) {
+  StateReader t("Dive.__setstate__", state, 15);
+  divecore::Dive d;
+  {
+    StateReader r = t.tuple("request", 9);
+    divecore::DiveRequest& q = d.request;
+    q.somersaults = r.next<double>("somersaults");
+    q.twists = r.next<int>("twists");
+    q.l = r.next<double>("l");
+    q.shape_time = r.next<double>("shape_time");
+    q.profile = r.named([&] { return divecore::profile_from_name(r.next<std::string>("profile")); });
+    q.rtol = r.finite("rtol");
+    q.atol = r.finite("atol");
+    r.require(q.rtol > 0 && q.atol > 0, "rtol and atol must be positive");
+    q.scan_points = r.next<int>("scan_points");
+    q.mechanism = r.named([&] { return divecore::mechanism_from_name(r.next<std::string>("mechanism")); });
+    divecore::detail::validate(r.fn(), q);
+  }
+  d.mechanism = t.named([&] { return divecore::mechanism_from_name(t.next<std::string>("mechanism")); });
+  t.require(d.mechanism != divecore::Mechanism::automatic, "mechanism = 'auto' is not what was built (nine-stage or five-stage)");
+  d.stages = t.next<std::vector<divecore::Stage>>("stages");
+  d.summary = t.next<divecore::SequenceSummary>("summary");
+  const std::size_t count = d.mechanism == divecore::Mechanism::nine_stage ? 9 : 5;
+  t.require(d.stages.size() == count, "a " + std::string(divecore::mechanism_name(d.mechanism)) + " dive has " +
+                                          std::to_string(count) + " stages, not " + std::to_string(d.stages.size()));
+  t.require(d.summary.stages.size() == count, "the summary has " + std::to_string(d.summary.stages.size()) +
+                                                  " stages, not " + std::to_string(count));
+  for (std::size_t k = 0; k < count; ++k) {
+    t.require(d.summary.stages[k].code == d.stages[k].code(),
+              "summary " + std::to_string(k) + " ('" + d.summary.stages[k].code + "') is not of stage " + std::to_string(k) +
+                  " ('" + d.stages[k].code() + "')");
+  }
+  d.period3 = t.finite("period3", 0);
+  d.period5 = t.finite("period5", 0);
+  d.energy3 = t.finite("energy3", 0);
+  d.energy5 = t.finite("energy5", 0);
+  d.tau3 = t.finite("tau3", 0);
+  d.tau5 = t.finite("tau5", 0);
+  d.tau1 = t.finite("tau1", 0);
+  d.whole_periods5 = t.whole("whole_periods5");
+  d.somersault_error = t.finite("somersault_error", 0);
+  d.return_error = t.finite("return_error", 0);
+  d.twist_error = t.finite("twist_error", 0);
+  return d;
+}
+
 }  // namespace
 
 void bind_dynamics(py::module_& m) {
-  py::class_<divecore::Stage>(m, "Stage", "A stage of a dive: a rest, a move or a kick (sec:513XD, sec:fastkick).")
-      .def_static("rest", &divecore::Stage::rest, "code"_a, "duration"_a,
+  py::class_<divecore::Stage> stage(m, "Stage", "A stage of a dive: a rest, a move or a kick (sec:513XD, sec:fastkick).");
+  stage.def_static("rest", &divecore::Stage::rest, "code"_a, "duration"_a,
                   "Rest in the shape an arm code names (U, D: UU, DU, UD, DD) for `duration` seconds.")
       .def_static("move", [](const std::string& code, double duration, const std::string& profile) {
         return divecore::Stage::move(code, duration, divecore::profile_from_name(profile));
@@ -86,18 +186,22 @@ void bind_dynamics(py::module_& m) {
                                   from_shape(s.end_shape()), s.duration(),
                                   std::string(divecore::profile_name(s.schedule().profile())));
           },
-          [](const py::tuple& t) {
-            const auto kind = t[0].cast<std::string>();
-            const auto code = t[1].cast<std::string>();
-            const auto start = to_shape(t[2].cast<std::vector<double>>()), end = to_shape(t[3].cast<std::vector<double>>());
-            const double duration = t[4].cast<double>();
-            if (kind == "rest") return divecore::Stage::rest_at(start, duration, code);
-            if (kind == "kick") return divecore::Stage::kick_between(start, end, code);
-            return divecore::Stage::move_between(start, end, duration, divecore::profile_from_name(t[5].cast<std::string>()), code);
+          [](const py::object& state) {
+            StateReader t("Stage.__setstate__", state, 6);
+            const auto kind = stage_kind(t, t.next<std::string>("kind"));
+            const auto code = t.next<std::string>("code");
+            const auto start = to_shape(t.next<std::vector<double>>("start_shape"));
+            const auto end = to_shape(t.next<std::vector<double>>("end_shape"));
+            const double duration = t.next<double>("duration");
+            const auto profile = t.named([&] { return divecore::profile_from_name(t.next<std::string>("profile")); });
+            if (kind == divecore::StageKind::rest) return divecore::Stage::rest_at(start, duration, code);
+            if (kind == divecore::StageKind::kick) return divecore::Stage::kick_between(start, end, code);
+            return divecore::Stage::move_between(start, end, duration, profile, code);
           }));
+  pickle_at_every_protocol(stage);
 
-  py::class_<divecore::StageSummary>(m, "StageSummary", "What one stage did: tab:513XD's columns and more (SI units).")
-      .def_readonly("code", &divecore::StageSummary::code)
+  py::class_<divecore::StageSummary> stage_summary(m, "StageSummary", "What one stage did: tab:513XD's columns and more (SI units).");
+  stage_summary.def_readonly("code", &divecore::StageSummary::code)
       .def_property_readonly("kind", [](const divecore::StageSummary& s) { return divecore::kind_name(s.kind); })
       .def_readonly("duration", &divecore::StageSummary::duration)
       .def_readonly("energy", &divecore::StageSummary::energy)
@@ -118,10 +222,15 @@ void bind_dynamics(py::module_& m) {
         return "StageSummary('" + s.code + "', duration=" + divecore::detail::format_value(s.duration) +
                ", energy=" + divecore::detail::format_value(s.energy) + ", somersaults=" +
                divecore::detail::format_value(s.somersaults) + ", twists=" + divecore::detail::format_value(s.twists) + ")";
-      });
+      })
+      .def(py::pickle(&summary_state, [](const py::object& state) {
+        StateReader t("StageSummary.__setstate__", state, 16);
+        return summary_from(t);
+      }));
+  pickle_at_every_protocol(stage_summary);
 
-  py::class_<divecore::SequenceSummary>(m, "SequenceSummary", "A run of stages one after another, and its totals.")
-      .def_readonly("stages", &divecore::SequenceSummary::stages)
+  py::class_<divecore::SequenceSummary> sequence_summary(m, "SequenceSummary", "A run of stages one after another, and its totals.");
+  sequence_summary.def_readonly("stages", &divecore::SequenceSummary::stages)
       .def_readonly("duration", &divecore::SequenceSummary::duration)
       .def_readonly("dynamic_phase", &divecore::SequenceSummary::dynamic_phase)
       .def_readonly("area", &divecore::SequenceSummary::area)
@@ -141,7 +250,17 @@ void bind_dynamics(py::module_& m) {
         return "SequenceSummary(" + std::to_string(s.stages.size()) + " stages, duration=" +
                divecore::detail::format_value(s.duration) + ", somersaults=" + divecore::detail::format_value(s.somersaults) +
                ", twists=" + divecore::detail::format_value(s.twists) + ")";
-      });
+      })
+      .def(py::pickle(
+          [](const divecore::SequenceSummary& s) {
+            return py::make_tuple(s.stages, s.duration, s.dynamic_phase, s.area, s.somersaults, s.twists, s.rhs_calls, s.end,
+                                  s.end_orientation);
+          },
+          [](const py::object& state) {
+            StateReader t("SequenceSummary.__setstate__", state, 9);
+            return sequence_from(t);
+          }));
+  pickle_at_every_protocol(sequence_summary);
 
   m.def("_run_sequence", [](const divecore::Body& body, const std::vector<divecore::Stage>& stages, const Eigen::Vector3d& L0,
                             const Eigen::Vector4d& q0, double rtol, double atol, bool exact_rigid, long max_steps) {
@@ -182,9 +301,9 @@ void bind_dynamics(py::module_& m) {
 
   py::register_exception<divecore::DiveImpossible>(m, "DiveImpossible", PyExc_ValueError);
   py::register_exception<divecore::IntegrationError>(m, "IntegrationError", PyExc_RuntimeError);
-  py::class_<divecore::Dive>(m, "Dive",
-                            "A constructed dive with realistic moves: 9-stage (fig:9stage, sec:513XD) or 5-stage (fig:5stage).")
-      .def_property_readonly("mechanism", [](const divecore::Dive& d) { return divecore::mechanism_name(d.mechanism); })
+  py::class_<divecore::Dive> dive(m, "Dive",
+                                  "A constructed dive with realistic moves: 9-stage (fig:9stage, sec:513XD) or 5-stage (fig:5stage).");
+  dive.def_property_readonly("mechanism", [](const divecore::Dive& d) { return divecore::mechanism_name(d.mechanism); })
       .def_readonly("stages", &divecore::Dive::stages)
       .def_readonly("summary", &divecore::Dive::summary)
       .def_readonly("period3", &divecore::Dive::period3)
@@ -202,7 +321,18 @@ void bind_dynamics(py::module_& m) {
       .def_property_readonly("twists", [](const divecore::Dive& d) { return d.request.twists; })
       .def_property_readonly("l", [](const divecore::Dive& d) { return d.request.l; })
       .def_property_readonly("shape_time", [](const divecore::Dive& d) { return d.request.shape_time; })
-      .def_property_readonly("profile", [](const divecore::Dive& d) { return divecore::profile_name(d.request.profile); });
+      .def_property_readonly("profile", [](const divecore::Dive& d) { return divecore::profile_name(d.request.profile); })
+      .def(py::pickle(
+          [](const divecore::Dive& d) {
+            const divecore::DiveRequest& r = d.request;
+            const py::tuple request = py::make_tuple(r.somersaults, r.twists, r.l, r.shape_time, divecore::profile_name(r.profile),
+                                                     r.rtol, r.atol, r.scan_points, divecore::mechanism_name(r.mechanism));
+            return py::make_tuple(request, divecore::mechanism_name(d.mechanism), d.stages, d.summary, d.period3, d.period5,
+                                  d.energy3, d.energy5, d.tau3, d.tau5, d.tau1, d.whole_periods5, d.somersault_error,
+                                  d.return_error, d.twist_error);
+          },
+          [](const py::object& state) { return dive_from(state); }));
+  pickle_at_every_protocol(dive);
   const auto request = [](double somersaults, int twists, double l, double shape_time, const std::string& profile,
                           double rtol, double atol, int scan_points) {
     divecore::DiveRequest r;
