@@ -3,9 +3,45 @@
 
 namespace divecore_bindings {
 
+namespace {
+
+/// A scan's result from its state: each array of per-point results has its length (points, 3 per
+/// point for `end`, points x stages per stage), or none at all (arrays() took them out).
+divecore::ScanResult scan_result_from(const py::object& state) {
+  StateReader t("_ScanResult.__setstate__", state, 16);
+  divecore::ScanResult r;
+  r.points = t.whole<long long>("points");
+  r.stages = t.whole<long long>("stages", 1);
+  r.completed = t.whole<long long>("completed");
+  t.require(r.completed <= r.points, "completed = " + std::to_string(r.completed) + " is more than points = " +
+                                         std::to_string(r.points));
+  const std::pair<std::vector<double>*, const char*> per_point[] = {
+      {&r.energy, "energy"}, {&r.end, "end"}, {&r.duration, "duration"}, {&r.somersaults, "somersaults"}, {&r.twists, "twists"}};
+  for (const auto& [v, name] : per_point) {
+    *v = t.next<std::vector<double>>(name);
+    const std::size_t n = (v == &r.end ? 3 : 1) * r.points;
+    t.require(v->empty() || v->size() == n, std::string(name) + " has " + std::to_string(v->size()) + " values, not " +
+                                                std::to_string(n) + " (or none)");
+  }
+  const std::pair<std::vector<double>*, const char*> per_stage[] = {
+      {&r.stage_energy, "stage_energy"}, {&r.stage_area, "stage_area"}, {&r.stage_dynamic_phase, "stage_dynamic_phase"},
+      {&r.stage_somersaults, "stage_somersaults"}, {&r.stage_twists, "stage_twists"}, {&r.stage_end_energy, "stage_end_energy"}};
+  for (const auto& [v, name] : per_stage) {
+    *v = t.next<std::vector<double>>(name);
+    t.require(v->empty() || v->size() == r.points * r.stages,
+              std::string(name) + " has " + std::to_string(v->size()) + " values, not " + std::to_string(r.points * r.stages) +
+                  " (or none)");
+  }
+  r.rhs_calls = t.whole<long>("rhs_calls");
+  r.fallbacks = t.whole<long>("fallbacks");
+  return r;
+}
+
+}  // namespace
+
 void bind_scan(py::module_& m) {
-  py::class_<divecore::ScanResult>(m, "_ScanResult")
-      .def_readonly("points", &divecore::ScanResult::points)
+  py::class_<divecore::ScanResult> result(m, "_ScanResult");
+  result.def_readonly("points", &divecore::ScanResult::points)
       .def_readonly("stages", &divecore::ScanResult::stages)
       .def_readonly("completed", &divecore::ScanResult::completed)
       .def_readonly("rhs_calls", &divecore::ScanResult::rhs_calls)
@@ -28,7 +64,15 @@ void bind_scan(py::module_& m) {
           d["stage_end_energy"] = array(r.stage_end_energy);
         }
         return d;
-      });
+      })
+      .def(py::pickle(
+          [](const divecore::ScanResult& r) {
+            return py::make_tuple(r.points, r.stages, r.completed, r.energy, r.end, r.duration, r.somersaults, r.twists,
+                                  r.stage_energy, r.stage_area, r.stage_dynamic_phase, r.stage_somersaults, r.stage_twists,
+                                  r.stage_end_energy, r.rhs_calls, r.fallbacks);
+          },
+          &scan_result_from));
+  pickle_at_every_protocol(result);
 
   m.def("_scan", [](const divecore::Body& body, const std::vector<divecore::Stage>& stages, const Eigen::Vector3d& L0,
                     const std::vector<std::tuple<std::string, int, std::vector<double>, double>>& axes, double rtol, double atol,
