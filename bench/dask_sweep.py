@@ -54,7 +54,8 @@ def main() -> None:
         t_distributed = time.perf_counter() - start
         requests = [(n, l) for n in range(args.twists[0], args.twists[1] + 1) for l in ls]
         start = time.perf_counter()
-        dives = client.gather([client.submit(divecore.build_dive, args.somersaults, n, l, pure=False) for n, l in requests])
+        tasks = [client.submit(divecore.build_dive, args.somersaults, n, l, pure=False) for n, l in requests]
+        dives = client.gather(tasks)
         t_dives = time.perf_counter() - start
 
     start = time.perf_counter()

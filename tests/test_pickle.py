@@ -162,7 +162,8 @@ def test_what_comes_back_works(objects):
     t = np.linspace(-1, 1, 11)
     assert same(orbit(t), back(t))
     som2twi = pickle.loads(pickle.dumps(objects["_Som2Twi"]))
-    assert same(_core._som2twi_sequence(som2twi, 1, 0.1, 0.2), _core._som2twi_sequence(objects["_Som2Twi"], 1, 0.1, 0.2))
+    original = objects["_Som2Twi"]
+    assert same(_core._som2twi_sequence(som2twi, 1, 0.1, 0.2), _core._som2twi_sequence(original, 1, 0.1, 0.2))
     state = objects["_ScanResult"].__getstate__()
     arrays = pickle.loads(pickle.dumps(objects["_ScanResult"])).arrays()  # not the fixture's: arrays() takes them
     assert same(arrays["energy"], np.array(state[3])) and same(arrays["stage_area"], np.array(state[9]))
@@ -189,7 +190,7 @@ def test_a_corrupted_state_is_a_clear_error(objects, cls):
         fresh.__setstate__([1, 2])
     with pytest.raises(ValueError, match=rf"^{name}\.__setstate__"):
         obj.__setstate__((1, 2))  # on a built object too
-    for k, bad in _corruptions(state):
+    for _k, bad in _corruptions(state):
         with pytest.raises((TypeError, ValueError), match=rf"^{name}"):
             cls.__new__(cls).__setstate__(bad)
     # A good state on a built object: pybind11 would ignore it without a word.
