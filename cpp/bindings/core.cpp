@@ -178,10 +178,8 @@ PYBIND11_MODULE(_core, m) {
       .def("tilt", [](const divecore::Body& body, const std::string& code) { return divecore::tilt(body, code); },
            "code"_a, "The tilt Theta (eq:tilt) of the impulsive shape change named by an arm code, e.g. 'LU', 'HL'.")
       .def("tilt_between", [](const divecore::Body& body, const std::vector<double>& from, const std::vector<double>& to) {
-        divecore::Shape a(static_cast<int>(from.size())), c(static_cast<int>(to.size()));
-        for (std::size_t k = 0; k < from.size(); ++k) a[k] = from[k];
-        for (std::size_t k = 0; k < to.size(); ++k) c[k] = to[k];
-        return divecore::tilt(body, a, c);
+        return divecore::tilt(body, divecore::make_shape(from.data(), from.size(), "Body.tilt_between", "start"),
+                              divecore::make_shape(to.data(), to.size(), "Body.tilt_between", "end"));
       }, "start"_a, "end"_a, "The tilt Theta (eq:tilt) of an impulsive shape change along the straight path start -> end.")
       .def("abduction_constants", [](const divecore::Body& body) { return divecore::AbductionModel(body).constants(); },
            "The constants a_0..a_7 of app:components, derived from the segment data.")

@@ -5,10 +5,9 @@ namespace divecore_bindings {
 
 namespace {
 
-divecore::Shape to_shape(const std::vector<double>& v) {
-  divecore::Shape s(static_cast<int>(v.size()));
-  for (std::size_t k = 0; k < v.size(); ++k) s[k] = v[k];
-  return s;
+/// A Python list of angles as a Shape, its length checked against kMaxShape first (ValueError).
+divecore::Shape to_shape(const std::vector<double>& v, const char* fn = "Stage", const char* arg = "shape") {
+  return divecore::make_shape(v.data(), v.size(), fn, arg);
 }
 
 std::vector<double> from_shape(const divecore::Shape& s) { return std::vector<double>(s.data(), s.data() + s.size()); }
@@ -44,15 +43,17 @@ void bind_dynamics(py::module_& m) {
          "profile 'cubic' (the paper's), 'quintic' or 'linear'.")
       .def_static("kick", &divecore::Stage::kick, "code"_a, "The impulsive shape change an arm code names (eq:Lkick).")
       .def_static("rest_at", [](const std::vector<double>& shape, double duration, const std::string& name) {
-        return divecore::Stage::rest_at(to_shape(shape), duration, name);
+        return divecore::Stage::rest_at(to_shape(shape, "Stage.rest_at"), duration, name);
       }, "shape"_a, "duration"_a, "name"_a = "rest", "Rest in an arbitrary shape (any body).")
       .def_static("move_between", [](const std::vector<double>& start, const std::vector<double>& end, double duration,
                                      const std::string& profile, const std::string& name) {
-        return divecore::Stage::move_between(to_shape(start), to_shape(end), duration, divecore::profile_from_name(profile), name);
+        return divecore::Stage::move_between(to_shape(start, "Stage.move_between", "start"), to_shape(end, "Stage.move_between", "end"),
+                                             duration, divecore::profile_from_name(profile), name);
       }, "start"_a, "end"_a, "duration"_a, "profile"_a = "cubic", "name"_a = "move",
          "Move along the straight shape path start -> end (any body).")
       .def_static("kick_between", [](const std::vector<double>& start, const std::vector<double>& end, const std::string& name) {
-        return divecore::Stage::kick_between(to_shape(start), to_shape(end), name);
+        return divecore::Stage::kick_between(to_shape(start, "Stage.kick_between", "start"),
+                                             to_shape(end, "Stage.kick_between", "end"), name);
       }, "start"_a, "end"_a, "name"_a = "kick", "Impulsive shape change along start -> end.")
       .def_property_readonly("code", &divecore::Stage::code)
       .def_property_readonly("kind", [](const divecore::Stage& s) { return divecore::kind_name(s.kind()); })

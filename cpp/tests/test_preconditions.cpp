@@ -255,5 +255,13 @@ int main() {
   CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {momentum}), std::domain_error, "values = 0", "(0, inf)");
   momentum.values = {kNaN};
   CHECK_THROWS_WITH(divecore::scan(body, stages, L0, {momentum}), std::invalid_argument, "values = nan");
+
+  // Fixed capacities: a shape holds at most kMaxShape angles, checked before it is written.
+  const std::vector<double> nine(9, 0.1);
+  CHECK_THROWS_WITH(divecore::make_shape(nine.data(), nine.size(), "Stage.rest_at"), std::domain_error, "Stage.rest_at",
+                    "shape has 9 coordinates", "[0, 8]");
+  CHECK(divecore::make_shape(nine.data(), 8, "f").size() == 8);
+  CHECK(divecore::make_shape(nullptr, 0, "f").size() == 0);
+
   return divecore::test::report("test_preconditions");
 }

@@ -26,6 +26,17 @@ inline constexpr double kShapeSlack = 1e-12;
 /// The shape: one angle (radians) per joint coordinate, e.g. (alpha_l, alpha_r).
 using Shape = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxShape, 1>;
 
+/// A Shape from n angles at `data`: throws std::domain_error ("fn: arg has 9 coordinates, outside
+/// [0, 8]") unless n <= kMaxShape, so that no shape is written past its fixed capacity.
+inline Shape make_shape(const double* data, std::size_t n, const char* fn, const char* arg = "shape") {
+  DIVECORE_REQUIRE_IN(n <= static_cast<std::size_t>(kMaxShape), fn,
+                      std::string(arg) + " has " + std::to_string(n) + " coordinates, outside [0, " +
+                          std::to_string(kMaxShape) + "] (at most kMaxShape shape coordinates)");
+  Shape s(static_cast<int>(n));
+  for (std::size_t k = 0; k < n; ++k) s[static_cast<int>(k)] = data[k];
+  return s;
+}
+
 /// Shape-dependent placement of every segment in the overall body frame F_C.
 struct Pose {
   int segments = 0;
