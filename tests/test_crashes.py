@@ -52,3 +52,31 @@ def test_shapes_up_to_the_capacity_still_work():
     status, out, last = run("print(divecore.Stage.rest_at([0.1] * 8, 1.0).start_shape)")
     assert status == 0, last
     assert out.count("0.1") == 8
+
+
+# 2. Broadcast results too large to hold: a ValueError naming the shape and the limit, and below
+# the limit an allocation that fails is a MemoryError (memory capped in the child).
+@pytest.mark.parametrize("code", [
+    "divecore.ellippi(np.zeros((10**5, 1)), np.zeros((1, 10**5)))",
+    "divecore.ellipk(np.broadcast_to(0.5, (10**10,)))",
+    "divecore.Body.frohlich().inertia(np.zeros((10**5, 1)), np.zeros((1, 10**5)))",
+    "divecore.ellipj(np.zeros((1, 10**6)), np.zeros((10**6, 1)))",
+    "divecore.ORBIT = divecore.RigidOrbit(np.diag([3.0, 2.0, 1.0]), [1, 2, 3]); divecore.ORBIT(np.broadcast_to(0.0, (10**9,)))",
+])
+def test_broadcast_beyond_the_size_limit(code):
+    raises(code, "ValueError", "would have shape", "more than the limit of 2^31")
+
+
+@pytest.mark.parametrize("code", [
+    "divecore.ellipk(np.broadcast_to(0.5, (10**9,)))",
+    "divecore.Body.frohlich().inertia(np.zeros((10**4, 1)), np.zeros((1, 2 * 10**4)))",
+])
+def test_broadcast_that_cannot_be_allocated(code):
+    status, out, last = run(f"""
+        resource.setrlimit(resource.RLIMIT_AS, (3 * 2**30, resource.getrlimit(resource.RLIMIT_AS)[1]))
+        try:
+            {code}
+        except MemoryError:
+            print("MemoryError")
+    """)
+    assert status == 0 and out.strip() == "MemoryError", (status, last)

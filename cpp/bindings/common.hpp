@@ -9,6 +9,7 @@
 #include <divecore/divecore.hpp>
 
 #include <algorithm>
+#include <new>
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,18 +21,44 @@ namespace py = pybind11;
 using namespace pybind11::literals;
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-/// Arguments broadcast against each other, as contiguous float64 arrays of one shape.
+/// The most numbers a broadcast argument or result may hold: 2^31 float64 (16 GiB). Beyond it a
+/// ValueError naming the shape; below it an allocation that fails is numpy's MemoryError.
+inline constexpr double kMaxBroadcastValues = 2147483648.0;
+
+inline std::string shape_text(const std::vector<py::ssize_t>& shape) {
+  std::string out = "(";
+  for (std::size_t k = 0; k < shape.size(); ++k) out += (k ? ", " : "") + std::to_string(shape[k]);
+  return out + (shape.size() == 1 ? ",)" : ")");
+}
+
+/// Throws ValueError ("fn: the result would have shape (...) = N numbers, more than the limit of
+/// 2^31") unless `shape` holds at most kMaxBroadcastValues numbers. Counted in double, so that the
+/// product of the extents cannot overflow.
+inline void require_broadcast_size(const char* fn, const std::vector<py::ssize_t>& shape, const char* what = "the result") {
+  double count = 1;
+  for (py::ssize_t d : shape) count *= static_cast<double>(d);
+  if (count > kMaxBroadcastValues) {
+    throw py::value_error(std::string(fn) + ": " + what + " would have shape " + shape_text(shape) + " = " +
+                          divecore::detail::format_value(count) + " numbers, more than the limit of 2^31 = 2147483648");
+  }
+}
+
+/// Arguments broadcast against each other, as contiguous float64 arrays of one shape (no
+/// arguments: the shape (), one point).
 struct Broadcast {
+  std::string fn;
   std::vector<Array> arrays;
   std::vector<py::ssize_t> shape;
   py::ssize_t size = 1;
 
   const double* data(std::size_t k) const { return arrays[k].data(); }
 
-  /// An output array of the broadcast shape followed by `trailing`.
+  /// An output array of the broadcast shape followed by `trailing`: its size checked first
+  /// (require_broadcast_size), a failed allocation is MemoryError.
   Array output(std::vector<py::ssize_t> trailing = {}) const {
     std::vector<py::ssize_t> full = shape;
     full.insert(full.end(), trailing.begin(), trailing.end());
+    require_broadcast_size(fn.c_str(), full);
     return Array(full);
   }
 };
@@ -68,18 +95,26 @@ inline Broadcast broadcast(const char* fn, const std::vector<Named>& args) {
     shapes += (shapes.empty() ? "" : ", ") + name + " " + std::string(py::str(array.attr("shape")));
     converted.append(array);
   }
-  py::tuple together;
+  Broadcast b;
+  b.fn = fn;
+  py::object together;
   try {
     together = np.attr("broadcast_arrays")(*converted);
   } catch (py::error_already_set& e) {
     if (!e.matches(PyExc_ValueError)) throw;
     throw py::value_error(std::string(fn) + ": the shapes of the arguments do not broadcast: " + shapes);
   }
-  Broadcast b;
-  for (auto item : together) b.arrays.push_back(Array::ensure(item));
-  const Array& first = b.arrays.front();
+  // The broadcast arrays are views; their shape is checked before each is copied to a contiguous
+  // array (numpy raises MemoryError when the copy cannot be allocated).
+  const py::array first = together.cast<py::list>()[0].cast<py::array>();
   b.shape.assign(first.shape(), first.shape() + first.ndim());
-  b.size = first.size();
+  require_broadcast_size(fn, b.shape, "the broadcast arguments");
+  for (auto item : together) {
+    Array a = Array::ensure(np.attr("ascontiguousarray")(item, "dtype"_a = "float64"));
+    if (!a) throw std::bad_alloc();
+    b.arrays.push_back(std::move(a));
+  }
+  b.size = b.arrays.front().size();
   return b;
 }
 
