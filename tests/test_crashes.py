@@ -80,3 +80,19 @@ def test_broadcast_that_cannot_be_allocated(code):
             print("MemoryError")
     """)
     assert status == 0 and out.strip() == "MemoryError", (status, last)
+
+
+# 3. A body with no shape coordinates is a rigid body.
+def test_body_without_shape_coordinates():
+    status, out, last = run("""
+        trunk = divecore.Body.frohlich().segments[0]
+        body = divecore.Body([trunk], [])
+        I = body.inertia()
+        assert I.shape == (3, 3) and np.allclose(I, trunk.inertia), I
+        assert body.momentum_shift().shape == (3,) and not body.momentum_shift().any()
+        assert body.centres().shape == (1, 3) and body.pose()[0].shape == (1, 3, 3)
+        summary = divecore.run([divecore.Stage.rest_at([], 0.5)], [0.0, 100.0, 1.0], body=body)
+        assert summary.duration == 0.5
+        print("ok")
+    """)
+    assert status == 0 and out.strip() == "ok", last

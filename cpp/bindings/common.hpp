@@ -97,6 +97,7 @@ inline Broadcast broadcast(const char* fn, const std::vector<Named>& args) {
   }
   Broadcast b;
   b.fn = fn;
+  if (args.empty()) return b;  // a body with no shape coordinates: one point of shape ()
   py::object together;
   try {
     together = np.attr("broadcast_arrays")(*converted);

@@ -263,5 +263,13 @@ int main() {
   CHECK(divecore::make_shape(nine.data(), 8, "f").size() == 8);
   CHECK(divecore::make_shape(nullptr, 0, "f").size() == 0);
 
+  // A body with no shape coordinates (a rigid body): one segment, its inertia, no shape.
+  const Body rigid({body.segments()[0]}, {});
+  CHECK(rigid.shape_dimension() == 0);
+  CHECK((rigid.inertia(Shape(0)) - body.segments()[0].inertia).norm() < 1e-12);
+  CHECK(rigid.momentum_shift(Shape(0), Shape(0)).norm() == 0);
+  CHECK(divecore::run_sequence(rigid, {Stage::rest_at(Shape(0), 0.5)}, Vector3d(0, 100, 0), Vector4d(1, 0, 0, 0))
+            .stages.size() == 1);
+
   return divecore::test::report("test_preconditions");
 }
