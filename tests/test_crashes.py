@@ -96,3 +96,49 @@ def test_body_without_shape_coordinates():
         print("ok")
     """)
     assert status == 0 and out.strip() == "ok", last
+
+
+# 5. Objects that no constructor made: every method and attribute of every bound class raises.
+def test_uninitialised_objects():
+    status, out, last = run("""
+        import inspect
+        from divecore import _core
+        classes = [_core.Body, _core.Segment, _core.Stage, _core.RigidOrbit, _core.StageSummary, _core.SequenceSummary,
+                   _core.Dive, _core._ScanResult, _core._KickStage, _core._KickCoefficients, _core._KickDive,
+                   _core._Som2Twi]
+        checked = 0
+        for cls in classes:
+            obj = cls.__new__(cls)
+            for name, attr in inspect.getmembers(cls):
+                if name not in vars(cls) or name.startswith("__") and name not in ("__repr__", "__call__", "__getstate__"):
+                    continue
+                if isinstance(attr, property):
+                    call = lambda: getattr(obj, name)
+                elif callable(attr) and not isinstance(inspect.getattr_static(cls, name), staticmethod):
+                    call = lambda: getattr(obj, name)()
+                else:
+                    continue
+                try:
+                    call()
+                except TypeError as e:
+                    assert "not initialised" in str(e) or "incompatible function arguments" in str(e), (cls, name, e)
+                    checked += 1
+                else:
+                    raise AssertionError(f"{cls.__name__}.{name} on an uninitialised object did not raise")
+        for use in (lambda: divecore.run([_core.Stage.__new__(_core.Stage)]),
+                    lambda: divecore.Body([_core.Segment.__new__(_core.Segment)], []),
+                    lambda: divecore.run([divecore.Stage.rest("UU", 1)], body=_core.Body.__new__(_core.Body))):
+            try:
+                use()
+            except TypeError as e:
+                assert "not initialised" in str(e), e
+                checked += 1
+        print(checked)
+    """)
+    assert status == 0, last
+    assert int(out) >= 60
+
+
+def test_stage_new_reports_clearly():
+    raises("divecore.Stage.__new__(divecore.Stage).duration", "TypeError", "divecore.Stage is not initialised")
+    raises("divecore.run([divecore.Stage.__new__(divecore.Stage)])", "TypeError", "not initialised")

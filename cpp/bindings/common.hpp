@@ -17,6 +17,57 @@
 
 namespace divecore_bindings {
 
+/// The caster of a bound class that refuses an instance whose C++ object was never constructed:
+/// `Stage.__new__(Stage)` makes one (no __init__ ran), and pybind11 would hand the methods
+/// uninitialised memory. Every argument and every `self` of such a class is loaded through it, so
+/// each use is a TypeError instead of a crash or garbage.
+template <class T>
+class checked_caster : public pybind11::detail::type_caster_base<T> {
+ public:
+  bool load(pybind11::handle src, bool convert) {
+    namespace pd = pybind11::detail;
+    if (src) {
+      const pd::type_info* info = pd::get_type_info(typeid(T));
+      if (info && PyType_IsSubtype(Py_TYPE(src.ptr()), info->type)) {
+        const pd::value_and_holder vh = reinterpret_cast<pd::instance*>(src.ptr())->get_value_and_holder(info, false);
+        // Constructed instances, owning or not (a reference into a Body's segments has no
+        // holder), point to their object; one that never ran a constructor points nowhere.
+        if (vh.inst != nullptr && vh.value_ptr() == nullptr) {
+          const std::string name = pybind11::str(pybind11::handle(reinterpret_cast<PyObject*>(info->type)).attr("__name__"));
+          throw pybind11::type_error("this divecore." + name + " is not initialised (made by " + name +
+                                     ".__new__ without a constructor): create it with one of divecore." + name +
+                                     "'s constructors");
+        }
+      }
+    }
+    return pybind11::detail::type_caster_base<T>::load(src, convert);
+  }
+};
+
+}  // namespace divecore_bindings
+
+#define DIVECORE_CHECKED_CASTER(T)                                                           \
+  namespace pybind11::detail {                                                                 \
+  template <>                                                                                  \
+  class type_caster<T> : public divecore_bindings::checked_caster<T> {};                       \
+  }                                                                                            \
+  static_assert(true, "")
+
+DIVECORE_CHECKED_CASTER(divecore::Segment);
+DIVECORE_CHECKED_CASTER(divecore::Body);
+DIVECORE_CHECKED_CASTER(divecore::RigidOrbit);
+DIVECORE_CHECKED_CASTER(divecore::Stage);
+DIVECORE_CHECKED_CASTER(divecore::StageSummary);
+DIVECORE_CHECKED_CASTER(divecore::SequenceSummary);
+DIVECORE_CHECKED_CASTER(divecore::Dive);
+DIVECORE_CHECKED_CASTER(divecore::ScanResult);
+DIVECORE_CHECKED_CASTER(divecore::KickStage);
+DIVECORE_CHECKED_CASTER(divecore::KickCoefficients);
+DIVECORE_CHECKED_CASTER(divecore::KickDive);
+DIVECORE_CHECKED_CASTER(divecore::Som2Twi);
+
+namespace divecore_bindings {
+
 namespace py = pybind11;
 using namespace pybind11::literals;
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
