@@ -98,6 +98,20 @@ def test_body_without_shape_coordinates():
     assert status == 0 and out.strip() == "ok", last
 
 
+# 4. A scan whose threads cannot all start joins those that did, then raises.
+def test_scan_whose_threads_cannot_start():
+    status, out, last = run("""
+        resource.setrlimit(resource.RLIMIT_AS, (8 * 2**30, resource.getrlimit(resource.RLIMIT_AS)[1]))
+        result = divecore.scan_e5(np.linspace(0, 0.1, 1000), threads=1000)
+        print("completed", result.completed)
+    """, timeout=300)
+    if status == 0:  # the system could start them all (a small default stack): nothing to refuse
+        assert "completed True" in out
+        return
+    assert status == 1, f"exit status {status}: {last}"
+    assert last.startswith("RuntimeError:") and "could not start thread" in last and "use fewer threads" in last, last
+
+
 # 5. Objects that no constructor made: every method and attribute of every bound class raises.
 def test_uninitialised_objects():
     status, out, last = run("""

@@ -9,6 +9,7 @@
 #include <exception>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -280,21 +281,25 @@ struct ParallelTally {
 /// thread a contiguous block in order: `make_worker()` gives each thread its callable
 /// worker(point, rhs_calls, fallbacks). `cancel`, when set, stops every thread before its next
 /// point; `progress` counts finished points. The first exception of a thread is rethrown after
-/// all have joined. Invariant: which thread runs a point does not change its result.
+/// all have joined. A thread that cannot be started (the system's limit on threads or memory)
+/// stops the others before their next point; once those that started have joined, it is a
+/// std::runtime_error naming how many started. Invariant: which thread runs a point does not
+/// change its result.
 template <class MakeWorker>
 ParallelTally run_parallel(std::size_t points, int threads, const std::atomic<bool>* cancel,
                            std::atomic<std::size_t>* progress, const MakeWorker& make_worker) {
   const int workers = std::max(1, std::min<int>(threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()),
-                                               static_cast<int>(points)));
+                                               static_cast<int>(std::min<std::size_t>(points, 1u << 30))));
   std::vector<long> calls(workers, 0), fallbacks(workers, 0);
   std::vector<std::size_t> done(workers, 0);
   std::vector<std::exception_ptr> errors(workers);
+  std::atomic<bool> abandon{false};  // set when a thread could not be started
   const auto work = [&](int w) {
     try {
       auto worker = make_worker();
       const std::size_t begin = points * w / workers, end = points * (w + 1) / workers;
       for (std::size_t p = begin; p < end; ++p) {
-        if (cancel && cancel->load(std::memory_order_relaxed)) break;
+        if (abandon.load(std::memory_order_relaxed) || (cancel && cancel->load(std::memory_order_relaxed))) break;
         worker(p, calls[w], fallbacks[w]);
         ++done[w];
         if (progress) progress->fetch_add(1, std::memory_order_relaxed);
@@ -307,8 +312,23 @@ ParallelTally run_parallel(std::size_t points, int threads, const std::atomic<bo
     work(0);
   } else {
     std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w) pool.emplace_back(work, w);
+    pool.reserve(workers);
+    std::string failure;
+    for (int w = 0; w < workers; ++w) {
+      try {
+        pool.emplace_back(work, w);
+      } catch (const std::exception& e) {  // std::system_error (EAGAIN), or std::bad_alloc
+        abandon = true;
+        failure = e.what();
+        break;
+      }
+    }
     for (auto& t : pool) t.join();
+    if (abandon) {
+      throw std::runtime_error("scan: could not start thread " + std::to_string(pool.size() + 1) + " of " +
+                               std::to_string(workers) + " (" + failure + "); the " + std::to_string(pool.size()) +
+                               " started were stopped and joined: use fewer threads");
+    }
   }
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
