@@ -127,10 +127,17 @@ struct LxZeros {
   double quarter = 0, shift = 0;  // T / 4 and c
   int first = 0;
   double operator()(int j) const { return (2 * j + 1) * quarter - shift; }
+  /// first from the closed form ceil((c / (T/4) - 1) / 2), then nudged for rounding: a bounded
+  /// number of steps (the phase shift c of RigidOrbit is within a period of 0, so |first| <= 2).
   explicit LxZeros(const RigidOrbit& orbit)
       : quarter(ellipk(orbit.parameter()) / orbit.frequency()), shift(orbit.phase_shift()) {
-    while ((*this)(first) <= 0) ++first;
-    while ((*this)(first - 1) > 0) --first;
+    const double guess = std::ceil((shift / quarter - 1) / 2);
+    DIVECORE_REQUIRE_IN(std::isfinite(guess) && std::fabs(guess) < 1e9, "LxZeros",
+                        "the phase shift c = " + format_value(shift) + " s is not within 1e9 periods T = " +
+                            format_value(4 * quarter) + " s");
+    first = static_cast<int>(guess);
+    for (int k = 0; k < 4 && (*this)(first) <= 0; ++k) ++first;
+    for (int k = 0; k < 4 && (*this)(first - 1) > 0; ++k) --first;
   }
 };
 

@@ -14,11 +14,14 @@ namespace detail {
 
 /// Carlson's symmetric integral R_F(x, y, z) for x, y, z >= 0, at most one of them zero: duplicate
 /// until the spread of the arguments is below (3 eps)^(1/6) of their mean, then the 5th-order series.
+/// Each duplication divides the spread by 4, so finite arguments need at most ~30 steps; the loop is
+/// capped at 200 all the same, and arguments that are not finite give NaN (no loop on an infinity).
 inline double carlson_rf(double x, double y, double z) {
+  if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) return std::numeric_limits<double>::quiet_NaN();
   const double tolerance = std::pow(3 * std::numeric_limits<double>::epsilon(), -1.0 / 6.0);
   double a = (x + y + z) / 3;
   double spread = tolerance * std::max({std::abs(a - x), std::abs(a - y), std::abs(a - z)});
-  while (spread >= std::abs(a)) {
+  for (int step = 0; step < 200 && spread >= std::abs(a); ++step) {
     const double sx = std::sqrt(x), sy = std::sqrt(y), sz = std::sqrt(z);
     const double lambda = sx * sy + sy * sz + sz * sx;
     x = (x + lambda) / 4;
