@@ -156,3 +156,41 @@ def test_uninitialised_objects():
 def test_stage_new_reports_clearly():
     raises("divecore.Stage.__new__(divecore.Stage).duration", "TypeError", "divecore.Stage is not initialised")
     raises("divecore.run([divecore.Stage.__new__(divecore.Stage)])", "TypeError", "not initialised")
+
+
+# 6. Inputs whose squares overflow stopped loops from ending (and Ctrl-C could not stop them).
+@pytest.mark.parametrize("code, parts", [
+    ("divecore.RigidOrbit(divecore.Body.frohlich().inertia(0, math.pi), [1e160, 1e160, 0])",
+     ["RigidOrbit", "L = (1e+160, 1e+160, 0) is too large", "[0, 1e150]"]),
+    ("divecore.run([divecore.Stage.rest('DU', 1)], [1e300, 1e300, 0], exact_rigid=True)",
+     ["L0 = (1e+300, 1e+300, 0) is too large", "|L|^2 would overflow"]),
+    ("divecore.run([divecore.Stage.rest('DU', 1)], l=1e200)", ["too large"]),
+    ("divecore.RigidOrbit.from_energy(np.diag([3.0, 2.0, 1.0]), 1e300, 1e160)", ["l = 1e+160", "(0, 1e150]"]),
+    ("divecore.scan_e5([0.1], l=1e200)", ["too large"]),
+])
+def test_overflowing_momentum_is_refused(code, parts):
+    raises(code, "ValueError", *parts)
+
+
+# 7. Outputs are finite, or the overflowing input is named.
+@pytest.mark.parametrize("code, parts", [
+    ("divecore.energy(divecore.Body.frohlich().inertia(0, math.pi), [1e300, 1e300, 0])", ["energy", "too large"]),
+    ("divecore.Body.frohlich().momentum_shift(2.46, 2.9, 1.8e308, 0.39)", ["rate = (inf, 0.39) is not finite"]),
+    ("divecore.Body.frohlich().momentum_shift(2.46, 2.9, 1.7e308, 0.39)", ["rate = (1.7e+308, 0.39) is too large"]),
+    ("divecore.ellipf(1.79e308, 0.5)", ["ellipf", "phi = 1.79e+308", "[-2^53, 2^53]"]),
+    ("divecore.RigidOrbit(np.diag([3e-300, 2e-300, 1e-300]), [1e100, 1, 1])", ["not representable"]),
+])
+def test_overflowing_outputs_are_refused(code, parts):
+    raises(code, "ValueError", *parts)
+
+
+def test_extreme_moments_give_finite_orbits():
+    status, out, last = run("""
+        orbit = divecore.RigidOrbit.from_energy(np.diag([1e300, 1.5e300, 2e300]), 9.9e-297, 172.48, 10)
+        values = [orbit.phase_shift, orbit.period, orbit.frequency, orbit.energy, orbit.parameter, orbit.solid_angle]
+        assert all(math.isfinite(v) for v in values), values
+        assert np.isfinite(orbit(np.linspace(0, orbit.period, 5))).all()
+        print(orbit.phase_shift)
+    """)
+    assert status == 0, last
+    assert float(out) == pytest.approx(10.0)

@@ -271,5 +271,25 @@ int main() {
   CHECK(divecore::run_sequence(rigid, {Stage::rest_at(Shape(0), 0.5)}, Vector3d(0, 100, 0), Vector4d(1, 0, 0, 0))
             .stages.size() == 1);
 
+  // Momenta whose squares overflow, outputs that would not be finite: refused by name.
+  const Matrix3d I = body.inertia(shape(0, pi));
+  CHECK_THROWS_WITH(divecore::RigidOrbit(I, Vector3d(1e160, 1e160, 0)), std::domain_error, "RigidOrbit", "L = (1e+160, 1e+160, 0)",
+                    "too large", "[0, 1e150]");
+  CHECK_THROWS_WITH(divecore::energy(I, Vector3d(1e300, 1e300, 0)), std::domain_error, "energy", "too large");
+  CHECK_THROWS_WITH(divecore::run_sequence(body, {Stage::rest("DU", 1)}, Vector3d(1e300, 1e300, 0), Vector4d(1, 0, 0, 0)),
+                    std::domain_error, "run_sequence", "L0 = (1e+300, 1e+300, 0)", "too large");
+  CHECK_THROWS_WITH(divecore::RigidOrbit::from_energy(I, 100, 1e200), std::domain_error, "l = 1e+200", "(0, 1e150]");
+  CHECK_THROWS_WITH(body.momentum_shift(shape(2.46, 2.9), shape(1.7e308, 0.39)), std::domain_error, "Body::momentum_shift",
+                    "rate = (1.7e+308, 0.39)", "overflows");
+  CHECK_THROWS_WITH(divecore::ellipf(1.79e308, 0.5), std::domain_error, "ellipf", "phi = 1.79e+308", "[-2^53, 2^53]");
+  CHECK(std::isfinite(divecore::ellipf(9e15, 0.5)));
+  CHECK(std::isnan(divecore::detail::carlson_rf(kInf, 1, 1)));  // no loop on an infinity
+  // Moments of inertia near 1e300 kg m^2: the frequency is formed without products of three moments.
+  const Matrix3d huge = Vector3d(1e300, 1.5e300, 2e300).asDiagonal();
+  const divecore::RigidOrbit far_orbit = divecore::RigidOrbit::from_energy(huge, 9.9e-297, 172.48, 10);
+  CHECK(std::isfinite(far_orbit.phase_shift()) && std::isfinite(far_orbit.period()) && far_orbit.frequency() > 0);
+  CHECK_THROWS_WITH(divecore::RigidOrbit(Matrix3d(Vector3d(1e-300, 1.5e-300, 2e-300).asDiagonal()), Vector3d(1e100, 1, 0)),
+                    std::domain_error, "not representable");
+
   return divecore::test::report("test_preconditions");
 }

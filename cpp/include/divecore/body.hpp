@@ -131,9 +131,14 @@ class Body {
 
   /// The momentum shift A = sum_i m_i C_i x dC_i/dt + R_i I~_i Omega_i  (eq:A), for the shape
   /// velocity `rate` (rad/s). A is linear in the rate.
+  /// A rate so large that A overflows (|rate| near 1e308) is std::domain_error, never inf or NaN.
   Eigen::Vector3d momentum_shift(const Shape& shape, const Shape& rate) const {
-    check_rate("Body::momentum_shift", rate);
-    return momentum_shift(pose(shape), rate);
+    const char* fn = "Body::momentum_shift";
+    check_rate(fn, rate);
+    const Eigen::Vector3d a = momentum_shift(pose(shape), rate);
+    DIVECORE_REQUIRE_IN(a.allFinite(), fn,
+                        "rate = " + detail::format_vector(rate) + " is too large: the momentum shift A overflows");
+    return a;
   }
 
   /// I and A together, from one pose (what the equations of motion eq:eom need).

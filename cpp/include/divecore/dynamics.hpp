@@ -291,7 +291,7 @@ template <class Observer = ode::NoObserver>
 StageSummary run_stage(const Body& body, const Stage& stage, const Eigen::Vector3d& L0, const Eigen::Vector4d& q0,
                        const RunOptions& options = {}, Observer&& observer = {}) {
   const char* fn = "run_stage";
-  detail::require_finite_vector(fn, "L", L0);
+  detail::require_momentum(fn, "L", L0);
   const double l = L0.norm();
   DIVECORE_REQUIRE(l > 0, fn, "L = (0, 0, 0): the momentum must be non-zero");
   detail::require_unit_quaternion(fn, q0);
@@ -353,6 +353,7 @@ inline void require_continuous(const char* fn, const std::vector<Stage>& stages)
 inline SequenceSummary run_sequence(const Body& body, const std::vector<Stage>& stages, const Eigen::Vector3d& L0,
                                     const Eigen::Vector4d& q0, const RunOptions& options = {}) {
   detail::require_continuous("run_sequence", stages);
+  detail::require_momentum("run_sequence", "L0", L0);
   SequenceSummary total;
   Eigen::Vector3d L = L0;
   Eigen::Vector4d q = q0;
@@ -400,6 +401,7 @@ inline Trajectory sample_sequence(const Body& body, const std::vector<Stage>& st
                                   const RunOptions& options = {}) {
   const char* fn = "sample_sequence";
   detail::require_continuous(fn, stages);
+  detail::require_momentum(fn, "L0", L0);
   for (std::size_t k = 0; k < times.size(); ++k) {
     detail::require_finite(fn, "times", times[k]);
     DIVECORE_REQUIRE(k == 0 || times[k] >= times[k - 1], fn,

@@ -49,11 +49,13 @@ inline double jacobi_argument(double sn, double cn, double m, double mc) {
 
 /// F(phi | m) = int_0^phi dt / sqrt(1 - m sin^2 t), parameter m = k^2 in [0, 1), any finite phi.
 /// For |phi| <= pi/2, F = sin(phi) R_F(cos^2 phi, 1 - m sin^2 phi, 1); beyond, F(phi + j pi) = F(phi) + 2 j K(m).
-/// Inverse of the amplitude: F(am(u | m) | m) = u.
+/// Inverse of the amplitude: F(am(u | m) | m) = u. |phi| <= 2^53 (kMaxJacobiArgument, as ellipj's
+/// u): beyond it the reduction modulo pi carries no digit of phi, and near 1e308 F overflows.
 inline double ellipf(double phi, double m) {
   detail::require_finite("ellipf", "phi", phi);
   detail::require_finite("ellipf", "m", m);
   detail::require_in(m >= 0 && m < 1, "ellipf", "m", m, "[0, 1)");
+  detail::require_in(std::fabs(phi) <= kMaxJacobiArgument, "ellipf", "phi", phi, "[-2^53, 2^53]");
   const double j = std::nearbyint(phi / pi);
   const double r = phi - j * pi;
   const double s = std::sin(r), c = std::cos(r);

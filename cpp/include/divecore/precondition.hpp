@@ -39,6 +39,31 @@ void require_finite_vector(const char* fn, const char* arg, const Vector& v) {
   }
 }
 
+/// The largest |L| (kg m^2/s; and l) the core takes: its square, 1e300, and energies l^2 / 2J for
+/// moments of inertia down to 1e-8 kg m^2 stay finite. (A diver's l is about 100.)
+inline constexpr double kMaxMomentum = 1e150;
+
+/// |v| without overflow or underflow in the squares.
+template <class Vector>
+double safe_norm(const Vector& v) {
+  const double scale = v.cwiseAbs().maxCoeff();
+  if (!(scale > 0) || !std::isfinite(scale)) return scale;
+  return scale * (v / scale).norm();
+}
+
+/// Throws std::invalid_argument unless every entry of the momentum L is finite, std::domain_error
+/// unless |L| <= kMaxMomentum ("fn: L0 = (1e+160, 1e+160, 0) is too large: |L| = 1.4e+160 is
+/// outside [0, 1e150] (|L|^2 would overflow)").
+template <class Vector>
+void require_momentum(const char* fn, const char* arg, const Vector& v) {
+  require_finite_vector(fn, arg, v);
+  const double norm = safe_norm(v);
+  if (!(norm <= kMaxMomentum)) {
+    throw std::domain_error(std::string(fn) + ": " + arg + " = " + format_vector(v) + " is too large: |" + arg + "| = " +
+                            format_value(norm) + " is outside [0, 1e150] (|L|^2 would overflow)");
+  }
+}
+
 /// Throws std::invalid_argument unless v is finite ("fn: arg = nan is not finite").
 inline void require_finite(const char* fn, const char* arg, double v) {
   if (!std::isfinite(v)) {

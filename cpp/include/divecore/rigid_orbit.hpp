@@ -22,12 +22,16 @@ namespace divecore {
 inline double energy(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& momentum) {
   const char* fn = "energy";
   detail::require_symmetric(fn, "inertia", inertia);
-  detail::require_finite_vector(fn, "L", momentum);
+  detail::require_momentum(fn, "L", momentum);
   const Eigen::LLT<Eigen::Matrix3d> cholesky(inertia);
   if (cholesky.info() != Eigen::Success) {
     throw std::domain_error("energy: inertia is not positive definite (diagonal " + detail::format_vector(inertia.diagonal()) + ")");
   }
-  return 0.5 * momentum.dot(cholesky.solve(momentum));
+  const double e = 0.5 * momentum.dot(cholesky.solve(momentum));
+  DIVECORE_REQUIRE_IN(std::isfinite(e), fn,
+                      "E = L . I^-1 L / 2 overflows for L = " + detail::format_vector(momentum) + " and inertia diagonal " +
+                          detail::format_vector(inertia.diagonal()));
+  return e;
 }
 
 /// Where an orbit lies on the L-sphere, in the principal frame with J_x > J_y > J_z.
@@ -50,7 +54,7 @@ class RigidOrbit {
  public:
   RigidOrbit(const Eigen::Matrix3d& inertia, const Eigen::Vector3d& initial) {
     const char* fn = "RigidOrbit";
-    detail::require_finite_vector(fn, "L", initial);
+    detail::require_momentum(fn, "L", initial);
     const PrincipalAxes axes = principal_axes(inertia, fn);
     require_distinct(fn, axes.moments);
     rotation_ = axes.rotation;
@@ -79,22 +83,22 @@ class RigidOrbit {
       region_ = parameter_ < 1 ? Region::wobbling : Region::separatrix;
     }
     if (region_ == Region::twisting) {
-      frequency_ = std::sqrt((jy - jz) * above_x / (jx * jy * jz));
-      amplitude_ = Eigen::Vector3d(std::sqrt(jx * below_z / (jx - jz)), std::sqrt(jy * below_z / (jy - jz)),
-                                   std::sqrt(jz * above_x / (jx - jz)));
+      frequency_ = std::sqrt((jy - jz) / jx * above_x) / (std::sqrt(jy) * std::sqrt(jz));
+      amplitude_ = Eigen::Vector3d(std::sqrt(jx / (jx - jz) * below_z), std::sqrt(jy / (jy - jz) * below_z),
+                                   std::sqrt(jz / (jx - jz) * above_x));
       sign_ = L.z() < 0 ? 1 : -1;
       phase0_ = phase(L.y() / amplitude_.y(), sign_ * L.x() / amplitude_.x());
     } else if (region_ == Region::wobbling) {
-      frequency_ = std::sqrt((jx - jy) * below_z / (jx * jy * jz));
-      amplitude_ = Eigen::Vector3d(std::sqrt(jx * below_z / (jx - jz)), std::sqrt(jy * above_x / (jx - jy)),
-                                   std::sqrt(jz * above_x / (jx - jz)));
+      frequency_ = std::sqrt((jx - jy) / jx * below_z) / (std::sqrt(jy) * std::sqrt(jz));
+      amplitude_ = Eigen::Vector3d(std::sqrt(jx / (jx - jz) * below_z), std::sqrt(jy / (jx - jy) * above_x),
+                                   std::sqrt(jz / (jx - jz) * above_x));
       sign_ = L.x() < 0 ? 1 : -1;
       phase0_ = phase(L.y() / amplitude_.y(), sign_ * L.z() / amplitude_.z());
     } else {
       parameter_ = 1;
-      frequency_ = l_ * std::sqrt((jy - jz) * (jx - jy) / (jx * jz)) / jy;
-      amplitude_ = Eigen::Vector3d(l_ * std::sqrt(jx * (jy - jz) / (jy * (jx - jz))), l_,
-                                   l_ * std::sqrt(jz * (jx - jy) / (jy * (jx - jz))));
+      frequency_ = l_ * std::sqrt((jy - jz) / jx * ((jx - jy) / jz)) / jy;
+      amplitude_ = Eigen::Vector3d(l_ * std::sqrt(jx / jy * ((jy - jz) / (jx - jz))), l_,
+                                   l_ * std::sqrt(jz / jy * ((jx - jy) / (jx - jz))));
       if (x2 == 0 && z2 == 0) {
         resting_ = true;
         sign_ = L.y() > 0 ? 1 : -1;
@@ -117,6 +121,7 @@ class RigidOrbit {
         phase0_ = std::asinh(sign2_ * (L.y() / l_) / sech);
       }
     }
+    require_representable(fn);
   }
 
   /// The orbit L(t) = R_p L(t; E, J, c) of eq:Lorbit / eq:L3orbit, given by its energy E, its
@@ -131,6 +136,7 @@ class RigidOrbit {
     detail::require_finite(fn, "l", momentum);
     detail::require_finite(fn, "c", phase_shift);
     detail::require_in(momentum > 0, fn, "l", momentum, "(0, inf)");
+    detail::require_in(momentum <= detail::kMaxMomentum, fn, "l", momentum, "(0, 1e150] (l^2 would overflow)");
     DIVECORE_REQUIRE(sense == 1 || sense == -1, fn, "s = " + std::to_string(sense) + " is not +1 or -1");
     const PrincipalAxes axes = principal_axes(inertia, fn);
     require_distinct(fn, axes.moments);
@@ -151,6 +157,7 @@ class RigidOrbit {
     if (start.squaredNorm() == 0) start = Eigen::Vector3d(0, momentum, 0);
     RigidOrbit orbit(inertia, axes.rotation * start);
     orbit.phase0_ += orbit.frequency_ * phase_shift;
+    orbit.require_representable(fn);
     return orbit;
   }
 
@@ -212,14 +219,16 @@ class RigidOrbit {
       throw std::domain_error("RigidOrbit::solid_angle: the orbit is on the separatrix (2E = l^2/J_y), "
                               "where the period is infinite and the solid angle is not defined");
     }
+    // eq:S with J_x factored out of the bracket and every product of moments formed as ratios, so
+    // that moments near 1e300 (or 1e-300) kg m^2 do not overflow.
     if (region_ == Region::twisting) {
-      const double nu = -jz * (jx - jy) / (jx * (jy - jz));  // eq:S
-      return 4 * std::sqrt(jy / (jx * jz * (jy - jz) * above_x_)) *
-             ((jx - jz) * ellippi(nu, parameter_) - jx * below_z_ * ellipk(parameter_));
+      const double nu = -(jz / jx) * ((jx - jy) / (jy - jz));  // eq:S
+      return 4 * std::sqrt((jy / jz) * (jx / (jy - jz)) / above_x_) *
+             ((1 - jz / jx) * ellippi(nu, parameter_) - below_z_ * ellipk(parameter_));
     }
-    const double nu = -jx * (jy - jz) / (jz * (jx - jy));
-    const double swapped = 4 * std::sqrt(jy / (jx * jz * (jx - jy) * below_z_)) *
-                           ((jz - jx) * ellippi(nu, parameter_) + jz * above_x_ * ellipk(parameter_));
+    const double nu = -(jx / jz) * ((jy - jz) / (jx - jy));
+    const double swapped = 4 * std::sqrt((jy / jz) * (jx / (jx - jy)) / below_z_) *
+                           ((jz / jx - 1) * ellippi(nu, parameter_) + (jz / jx) * above_x_ * ellipk(parameter_));
     return swapped + two_pi;
   }
 
@@ -228,6 +237,20 @@ class RigidOrbit {
     DIVECORE_REQUIRE(j[0] > j[1] && j[1] > j[2], fn,
                      "the principal moments " + detail::format_vector(j) +
                          " are not distinct (J_x > J_y > J_z): the axis of a symmetric body is not defined");
+  }
+
+  /// Throws std::domain_error unless the orbit's numbers are finite and its time scale 1 / omega
+  /// and phase shift c are too: moments of inertia and momenta so far apart in scale that they
+  /// overflow or underflow (e.g. J ~ 1e300 kg m^2) are refused, never a NaN.
+  void require_representable(const char* fn) const {
+    const bool ok = std::isfinite(energy_) && std::isfinite(parameter_) && std::isfinite(phase0_) && amplitude_.allFinite() &&
+                    frequency_ > 0 && std::isfinite(frequency_) && std::isfinite(1 / frequency_) &&
+                    std::isfinite(phase0_ / frequency_) && std::isfinite(80 / frequency_);  // T = 4 K / omega, K < 20
+    DIVECORE_REQUIRE_IN(ok, fn,
+                        "the orbit of l = " + detail::format_value(l_) + " with principal moments " + detail::format_vector(j_) +
+                            " is not representable in double precision (its energy " + detail::format_value(energy_) +
+                            ", frequency " + detail::format_value(frequency_) + " or phase shift overflow or underflow): "
+                            "rescale the units");
   }
 
   /// u0 with sn(u0) = sn, cn(u0) = cn; 0 where the orbit is a point (0/0). The complement 1 - m is

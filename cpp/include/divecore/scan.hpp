@@ -69,7 +69,7 @@ inline ScanPlan validate_scan(const char* fn, const Body& body, const std::vecto
   require_continuous(fn, stages);
   DIVECORE_REQUIRE(axes.size() == 1 || axes.size() == 2, fn, "a scan has one or two axes");
   DIVECORE_REQUIRE_IN(threads >= 0, fn, "threads = " + std::to_string(threads) + " is outside [1, inf) (0: all cores)");
-  require_finite_vector(fn, "L0", L0);
+  require_momentum(fn, "L0", L0);
   DIVECORE_REQUIRE(L0.norm() > 0, fn, "L0 = (0, 0, 0): the momentum must be non-zero");
   for (std::size_t s = 0; s < stages.size(); ++s) {
     if (body.admits(stages[s].start_shape()) && body.admits(stages[s].end_shape())) continue;
@@ -90,6 +90,9 @@ inline ScanPlan validate_scan(const char* fn, const Body& body, const std::vecto
       plan.first_varied = std::min(plan.first_varied, axis.stage);
     } else {
       for (double v : axis.values) require_in(v > 0, fn, "values", v, "(0, inf)");
+      if (axis.parameter == ScanParameter::momentum) {
+        for (double v : axis.values) require_in(v <= kMaxMomentum, fn, "l", v, "(0, 1e150] (l^2 would overflow)");
+      }
       plan.first_varied = 0;
       plan.tabulate = false;  // l sets the time scale of the steps, tau_shape the schedules
     }
