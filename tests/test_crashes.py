@@ -61,7 +61,7 @@ def test_shapes_up_to_the_capacity_still_work():
     "divecore.ellipk(np.broadcast_to(0.5, (10**10,)))",
     "divecore.Body.frohlich().inertia(np.zeros((10**5, 1)), np.zeros((1, 10**5)))",
     "divecore.ellipj(np.zeros((1, 10**6)), np.zeros((10**6, 1)))",
-    "divecore.ORBIT = divecore.RigidOrbit(np.diag([3.0, 2.0, 1.0]), [1, 2, 3]); divecore.ORBIT(np.broadcast_to(0.0, (10**9,)))",
+    "divecore.RigidOrbit(np.diag([3.0, 2.0, 1.0]), [1, 2, 3])(np.broadcast_to(0.0, (10**10,)))",
 ])
 def test_broadcast_beyond_the_size_limit(code):
     raises(code, "ValueError", "would have shape", "more than the limit of 2^31")

@@ -284,6 +284,7 @@ int main() {
   CHECK_THROWS_WITH(divecore::ellipf(1.79e308, 0.5), std::domain_error, "ellipf", "phi = 1.79e+308", "[-2^53, 2^53]");
   CHECK(std::isfinite(divecore::ellipf(9e15, 0.5)));
   CHECK(std::isnan(divecore::detail::carlson_rf(kInf, 1, 1)));  // no loop on an infinity
+  CHECK(std::isinf(divecore::detail::carlson_rf(0, 0, 1)));     // R_F diverges: the loop of the hang
   // Moments of inertia near 1e300 kg m^2: the frequency is formed without products of three moments.
   const Matrix3d huge = Vector3d(1e300, 1.5e300, 2e300).asDiagonal();
   const divecore::RigidOrbit far_orbit = divecore::RigidOrbit::from_energy(huge, 9.9e-297, 172.48, 10);

@@ -14,10 +14,13 @@ namespace detail {
 
 /// Carlson's symmetric integral R_F(x, y, z) for x, y, z >= 0, at most one of them zero: duplicate
 /// until the spread of the arguments is below (3 eps)^(1/6) of their mean, then the 5th-order series.
-/// Each duplication divides the spread by 4, so finite arguments need at most ~30 steps; the loop is
-/// capped at 200 all the same, and arguments that are not finite give NaN (no loop on an infinity).
+/// Each duplication divides the spread by 4, so valid arguments need at most ~30 steps; the loop is
+/// capped at 200 all the same. Arguments that are not finite give NaN, and two zeros (where R_F
+/// diverges, and where the spread and the mean shrink together, so that the loop never ended) give
+/// infinity.
 inline double carlson_rf(double x, double y, double z) {
   if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) return std::numeric_limits<double>::quiet_NaN();
+  if ((x == 0) + (y == 0) + (z == 0) >= 2) return std::numeric_limits<double>::infinity();
   const double tolerance = std::pow(3 * std::numeric_limits<double>::epsilon(), -1.0 / 6.0);
   double a = (x + y + z) / 3;
   double spread = tolerance * std::max({std::abs(a - x), std::abs(a - y), std::abs(a - z)});
