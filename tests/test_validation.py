@@ -173,6 +173,12 @@ CASES = [
     ("type", lambda: divecore.plots.animation.frame_times(True), TypeError, ["total_time must be a real number", "bool"]),
     ("time", lambda: divecore.plots.animation.frame_times(1.0, fps=-1), ValueError, ["fps = -1.0 is outside (0, inf)"]),
     ("type", lambda: divecore.save_body(B, "b.json", name=3), TypeError, ["name must be a string", "int"]),
+    # fixed capacities, sizes, overflow and objects no constructor made (tests/test_crashes.py: each in a subprocess)
+    ("capacity", lambda: divecore.Stage.rest_at([0.1] * 9, 1.0), ValueError, ["shape has 9 coordinates", "[0, 8]"]),
+    ("size", lambda: divecore.ellipk(np.broadcast_to(0.5, (10**10,))), ValueError, ["(10000000000,)", "limit of 2^31"]),
+    ("overflow", lambda: RigidOrbit(I_UU, [1e160, 1e160, 0]), ValueError, ["L = (1e+160, 1e+160, 0) is too large"]),
+    ("overflow", lambda: divecore.ellipf(1e300, 0.5), ValueError, ["phi = 1e+300", "[-2^53, 2^53]"]),
+    ("uninitialised", lambda: divecore.Stage.__new__(divecore.Stage).duration, TypeError, ["Stage is not initialised"]),
 ]
 
 
@@ -188,7 +194,7 @@ def test_bad_input_is_named(kind, call, error, fragments):
 def test_every_error_class_is_covered():
     # The error classes of the README's Errors table, each with at least one case above.
     assert {c[0] for c in CASES} >= {"nan", "m", "n", "energy", "time", "shape", "inertia", "code", "broadcast",
-                                     "tolerance", "scan", "type"}
+                                     "tolerance", "scan", "type", "capacity", "size", "overflow", "uninitialised"}
 
 
 def test_integration_limits_are_an_integration_error():
