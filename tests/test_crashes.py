@@ -43,15 +43,19 @@ def raises(code, error, *parts):
     ("divecore.Body.frohlich().tilt_between([0.1] * 20, [0.0, 3.0])", ["start has 20", "[0, 8]"]),
     ("divecore.Stage.move_between([0.1] * 12, [0.2] * 12, 1.0)", ["Stage.move_between", "has 12 coordinates"]),
     ("divecore.Stage.kick_between([0.1, 0.2], [0.1] * 9)", ["Stage.kick_between", "end has 9"]),
+    # the length is checked before the conversion, which would copy a view of 10^10 numbers first
+    ("divecore.Stage.rest_at(np.broadcast_to(0.0, (10**10,)), 1.0)", ["shape has 10000000000 coordinates", "[0, 8]"]),
+    ("divecore.Body.frohlich().tilt_between(np.zeros(2), np.broadcast_to(0.0, (10**10,)))", ["end has 10000000000"]),
 ])
 def test_shape_longer_than_its_capacity(code, parts):
     raises(code, "ValueError", *parts)
 
 
 def test_shapes_up_to_the_capacity_still_work():
-    status, out, last = run("print(divecore.Stage.rest_at([0.1] * 8, 1.0).start_shape)")
+    status, out, last = run("print(divecore.Stage.rest_at(np.full(8, 0.1), 1.0).start_shape)")
     assert status == 0, last
     assert out.count("0.1") == 8
+    raises("divecore.Stage.rest_at('UU', 1.0)", "TypeError", "shape must be a sequence of real numbers, got str")
 
 
 # 2. Broadcast results too large to hold: a ValueError naming the shape and the limit, and below

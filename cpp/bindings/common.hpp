@@ -204,6 +204,28 @@ inline divecore::Shape shape_at(const Broadcast& b, std::size_t first, int dims,
   return s;
 }
 
+/// A shape argument given as a Python sequence of angles: its length is checked against kMaxShape
+/// before anything is converted (a numpy view of 10^10 numbers would be copied element by element
+/// first), then the conversion itself (make_shape). Not a sequence of real numbers: TypeError.
+inline divecore::Shape shape_from(const py::handle& value, const char* fn, const char* arg) {
+  if (PySequence_Check(value.ptr())) {
+    const Py_ssize_t n = PyObject_Length(value.ptr());
+    if (n < 0) PyErr_Clear();  // not sized (a 0-d array): the conversion below says why
+    if (n > divecore::kMaxShape) {
+      throw py::value_error(std::string(fn) + ": " + arg + " has " + std::to_string(n) + " coordinates, outside [0, " +
+                            std::to_string(divecore::kMaxShape) + "] (at most kMaxShape shape coordinates)");
+    }
+  }
+  std::vector<double> v;
+  try {
+    v = value.cast<std::vector<double>>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(std::string(fn) + ": " + arg + " must be a sequence of real numbers, got " +
+                         std::string(py::str(py::type::of(value).attr("__name__"))));
+  }
+  return divecore::make_shape(v.data(), v.size(), fn, arg);
+}
+
 /// The shape arguments of a Body method, named after the body's coordinates (rates as d<name>).
 inline std::vector<Named> shape_arguments(const divecore::Body& body, const py::args& args) {
   std::vector<Named> v;

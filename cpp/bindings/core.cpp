@@ -177,9 +177,10 @@ PYBIND11_MODULE(_core, m) {
       }, "The principal angle p (eq:p) and J = (J_x, J_y, J_z) (eq:J) for shape angles.")
       .def("tilt", [](const divecore::Body& body, const std::string& code) { return divecore::tilt(body, code); },
            "code"_a, "The tilt Theta (eq:tilt) of the impulsive shape change named by an arm code, e.g. 'LU', 'HL'.")
-      .def("tilt_between", [](const divecore::Body& body, const std::vector<double>& from, const std::vector<double>& to) {
-        return divecore::tilt(body, divecore::make_shape(from.data(), from.size(), "Body.tilt_between", "start"),
-                              divecore::make_shape(to.data(), to.size(), "Body.tilt_between", "end"));
+      .def("tilt_between", [](const divecore::Body& body, const py::object& start, const py::object& end) {
+        divecore::Shape from = shape_from(start, "Body.tilt_between", "start");
+        divecore::Shape to = shape_from(end, "Body.tilt_between", "end");
+        return divecore::tilt(body, from, to);
       }, "start"_a, "end"_a, "The tilt Theta (eq:tilt) of an impulsive shape change along the straight path start -> end.")
       .def("abduction_constants", [](const divecore::Body& body) { return divecore::AbductionModel(body).constants(); },
            "The constants a_0..a_7 of app:components, derived from the segment data.")

@@ -42,18 +42,20 @@ void bind_dynamics(py::module_& m) {
          "The move an arm code names (H raised, L lowered: LU, HL, LH, HU, UL, UH, ...) over `duration` seconds; "
          "profile 'cubic' (the paper's), 'quintic' or 'linear'.")
       .def_static("kick", &divecore::Stage::kick, "code"_a, "The impulsive shape change an arm code names (eq:Lkick).")
-      .def_static("rest_at", [](const std::vector<double>& shape, double duration, const std::string& name) {
-        return divecore::Stage::rest_at(to_shape(shape, "Stage.rest_at"), duration, name);
+      .def_static("rest_at", [](const py::object& shape, double duration, const std::string& name) {
+        return divecore::Stage::rest_at(shape_from(shape, "Stage.rest_at", "shape"), duration, name);
       }, "shape"_a, "duration"_a, "name"_a = "rest", "Rest in an arbitrary shape (any body).")
-      .def_static("move_between", [](const std::vector<double>& start, const std::vector<double>& end, double duration,
+      .def_static("move_between", [](const py::object& start, const py::object& end, double duration,
                                      const std::string& profile, const std::string& name) {
-        return divecore::Stage::move_between(to_shape(start, "Stage.move_between", "start"), to_shape(end, "Stage.move_between", "end"),
-                                             duration, divecore::profile_from_name(profile), name);
+        divecore::Shape from = shape_from(start, "Stage.move_between", "start");
+        divecore::Shape to = shape_from(end, "Stage.move_between", "end");
+        return divecore::Stage::move_between(from, to, duration, divecore::profile_from_name(profile), name);
       }, "start"_a, "end"_a, "duration"_a, "profile"_a = "cubic", "name"_a = "move",
          "Move along the straight shape path start -> end (any body).")
-      .def_static("kick_between", [](const std::vector<double>& start, const std::vector<double>& end, const std::string& name) {
-        return divecore::Stage::kick_between(to_shape(start, "Stage.kick_between", "start"),
-                                             to_shape(end, "Stage.kick_between", "end"), name);
+      .def_static("kick_between", [](const py::object& start, const py::object& end, const std::string& name) {
+        divecore::Shape from = shape_from(start, "Stage.kick_between", "start");
+        divecore::Shape to = shape_from(end, "Stage.kick_between", "end");
+        return divecore::Stage::kick_between(from, to, name);
       }, "start"_a, "end"_a, "name"_a = "kick", "Impulsive shape change along start -> end.")
       .def_property_readonly("code", &divecore::Stage::code)
       .def_property_readonly("kind", [](const divecore::Stage& s) { return divecore::kind_name(s.kind()); })
