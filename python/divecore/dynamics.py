@@ -44,7 +44,8 @@ def _start(body: Body | None, L0, l: float, orientation):
     if orientation is None:
         # l along the spatial y axis with no somersault; on the body z axis (a pure twist) that gauge
         # is singular, and the identity is used.
-        on_axis = np.hypot(L0[0], L0[1]) <= 1e-12 * np.linalg.norm(L0)
+        across = np.hypot(L0[0], L0[1])  # hypot: no overflow of the squares for |L0| near 1e300
+        on_axis = across <= 1e-12 * np.hypot(across, L0[2])
         q0 = np.array([1.0, 0.0, 0.0, 0.0]) if on_axis else _core.aligned_orientation(L0)
     else:
         q0 = _checks.array("orientation", orientation)

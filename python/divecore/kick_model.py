@@ -248,7 +248,10 @@ def max_twists(somersaults: float, mechanism: str = "five-stage", l: float = 100
     m = _checks.positive("somersaults", somersaults)
     mechanism = _checks.choice("mechanism", mechanism, MECHANISMS)
     l = _checks.positive("l", l)
-    return int(_core._max_twists(resolve_body(body), m, mechanism, l))
+    n = _core._max_twists(resolve_body(body), m, mechanism, l)
+    if not np.isfinite(n):
+        raise ValueError(f"somersaults = {m:g} is too large: the number of twists that fit overflows")
+    return int(n)
 
 
 # --------------------------------------------------------------------------------------------------

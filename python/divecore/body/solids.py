@@ -204,7 +204,10 @@ class TruncatedCone(Solid):
 
     @property
     def _s(self):
-        return self.r0**2 + self.r0 * self.r1 + self.r1**2
+        try:
+            return self.r0**2 + self.r0 * self.r1 + self.r1**2
+        except OverflowError:  # float ** raises where * gives inf
+            return math.inf
 
     @property
     def volume(self):
