@@ -55,7 +55,10 @@ STAGES = [Stage.rest("UU", 0.1), Stage.move("LU", 0.2), Stage.rest("DU", 0.05), 
 
 special = st.sampled_from([0.0, -0.0, 1.0, -1.0, 0.5, math.pi, 2 * math.pi, 1e-300, 5e-324, 1e300, 1 - 1e-16,
                            math.nan, math.inf, -math.inf, 100.0, 0.25, 1802.0])
-floats = st.one_of(special, st.floats(allow_nan=True, allow_infinity=True), st.floats(-10, 10))
+# Near overflow: squares and products of these overflow (|L|^2, l^2 / 2J, rates in A).
+overflowing = st.one_of(st.sampled_from([1e150, -1e150, 1.5e154, 1e160, 1e200, -1e300, 1e308, 1.7976931348623157e308]),
+                        st.floats(1e150, 1e308), st.floats(-1e308, -1e150))
+floats = st.one_of(special, overflowing, st.floats(allow_nan=True, allow_infinity=True), st.floats(-10, 10))
 ints = st.one_of(st.integers(-3, 12), st.integers(-2**70, 2**70))
 words = st.one_of(
     st.sampled_from(["", "UU", "DU", "UD", "DD", "HL", "LH", "LU", "HU", "UL", "UH", "HH", "XX", "u", "513XD", "5131D",
@@ -72,6 +75,18 @@ arrays = st.one_of(
     hnp.arrays(np.bool_, shapes),
     st.just(np.array([None, 1.0], dtype=object)),
 )
+# Broadcast shapes beyond any result's size (views: nothing allocated), and halves of one: for the
+# functions that broadcast (below, huge(...)); the functions that take lists convert them first.
+huge_arrays = st.one_of(
+    st.builds(np.broadcast_to, st.sampled_from([0.0, 0.5, 1.0]),
+              st.sampled_from([(10**10,), (10**5, 10**5), (2**31 + 1,), (10**4, 10**4, 10**4), (2**59,)])),
+    st.sampled_from([np.zeros((10**5, 1)), np.zeros((1, 10**5)), np.full((1, 1, 10**5), 0.5)]),
+)
+
+
+def huge(plausible):
+    return st.one_of(plausible, huge_arrays)
+
 lists = st.lists(st.one_of(floats, ints), max_size=5)
 objects = st.one_of(st.sampled_from(STAGES), st.just(BODY), st.just(ORBIT), st.just(object()),
                     st.just(lambda *a: None), st.dictionaries(words, floats, max_size=3))
@@ -80,10 +95,13 @@ junk = st.one_of(st.none(), st.booleans(), floats, ints, st.complex_numbers(), w
 
 # Plausible values for one kind of argument, so that calls also get past the first check.
 angles = st.one_of(st.floats(-1, 4), st.sampled_from([0.0, math.pi, math.pi / 2]))
+# Shape lists: as long as a shape can be (8) and longer (up to 20, past its fixed capacity).
+shape_lists = st.one_of(st.lists(angles, max_size=3), st.lists(angles, min_size=7, max_size=20))
 small = st.floats(0, 0.5)
 stage_lists = st.one_of(st.lists(st.sampled_from(STAGES), max_size=4),
                         st.just(STAGES[:6]), st.just([STAGES[2], STAGES[3]]))
-vec3 = st.one_of(st.lists(st.floats(-120, 120), min_size=3, max_size=3), st.just([0.0, 100.0, 0.0]))
+vec3 = st.one_of(st.lists(st.floats(-120, 120), min_size=3, max_size=3), st.just([0.0, 100.0, 0.0]),
+                 st.lists(st.one_of(overflowing, st.floats(-120, 120)), min_size=3, max_size=3))
 paths = st.one_of(st.sampled_from([TMP / "body.json", TMP / "body.toml", TMP / "no" / "body.json", TMP,
                                    TMP / "f.png", TMP / "f.svg", TMP / "f.bmp", TMP / "e.txt"]),
                   st.sampled_from(["/nonexistent/x.json", str(TMP / "body.json")]))
@@ -172,18 +190,19 @@ FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None,
 # --- the targets: (name, function, positional argument strategies, keyword argument strategies) ---
 
 TARGETS = [
-    ("ellipk", divecore.ellipk, [arg(st.floats(-0.5, 1.5))], {}),
-    ("ellipe", divecore.ellipe, [arg(st.floats(-0.5, 1.5))], {}),
-    ("ellippi", divecore.ellippi, [arg(st.floats(-1e6, 2)), arg(st.floats(-0.5, 1.5))], {}),
-    ("ellipf", divecore.ellipf, [arg(st.floats(-1e3, 1e3)), arg(st.floats(-0.5, 1.5))], {}),
-    ("ellipj", divecore.ellipj, [arg(st.floats(-1e4, 1e4)), arg(st.floats(-0.5, 1.5))], {}),
-    ("Body.inertia", BODY.inertia, [arg(angles), arg(angles)], {}),
-    ("Body.momentum_shift", BODY.momentum_shift, [arg(angles), arg(angles), arg(floats), arg(floats)], {}),
-    ("Body.centres", BODY.centres, [arg(angles), arg(angles)], {}),
-    ("Body.principal", BODY.principal, [arg(angles), arg(angles)], {}),
+    ("ellipk", divecore.ellipk, [arg(huge(st.floats(-0.5, 1.5)))], {}),
+    ("ellipe", divecore.ellipe, [arg(huge(st.floats(-0.5, 1.5)))], {}),
+    ("ellippi", divecore.ellippi, [arg(huge(st.floats(-1e6, 2))), arg(huge(st.floats(-0.5, 1.5)))], {}),
+    ("ellipf", divecore.ellipf, [arg(huge(st.floats(-1e3, 1e3))), arg(huge(st.floats(-0.5, 1.5)))], {}),
+    ("ellipj", divecore.ellipj, [arg(huge(st.floats(-1e4, 1e4))), arg(huge(st.floats(-0.5, 1.5)))], {}),
+    ("Body.inertia", BODY.inertia, [arg(huge(angles)), arg(huge(angles))], {}),
+    ("Body.momentum_shift", BODY.momentum_shift,
+     [arg(huge(angles)), arg(huge(angles)), arg(huge(floats)), arg(huge(floats))], {}),
+    ("Body.centres", BODY.centres, [arg(huge(angles)), arg(huge(angles))], {}),
+    ("Body.principal", BODY.principal, [arg(huge(angles)), arg(huge(angles))], {}),
     ("Body.tilt", BODY.tilt, [arg(words)], {}),
-    ("Body.tilt_between", BODY.tilt_between, [arg(st.lists(angles, max_size=3)), arg(st.lists(angles, max_size=3))], {}),
-    ("abduction_inertia", divecore.abduction_inertia, [arg(st.just(BODY)), arg(angles), arg(angles)], {}),
+    ("Body.tilt_between", BODY.tilt_between, [arg(shape_lists), arg(shape_lists)], {}),
+    ("abduction_inertia", divecore.abduction_inertia, [arg(st.just(BODY)), arg(huge(angles)), arg(huge(angles))], {}),
     ("abduction_momentum_coefficients", divecore.abduction_momentum_coefficients,
      [arg(st.just(BODY)), arg(angles), arg(angles)], {}),
     ("Segment", divecore.Segment, [arg(words), arg(floats), arg(st.just(np.eye(3))), arg(ints), arg(vec3), arg(vec3),
@@ -193,25 +212,28 @@ TARGETS = [
     ("principal_axes", divecore.principal_axes, [arg(hnp.arrays(np.float64, (3, 3), elements=st.floats(-5, 20)))], {}),
     ("rotation_x", divecore.rotation_x, [arg(floats)], {}),
     ("energy", divecore.energy, [arg(st.just(I_UU)), arg(vec3)], {}),
-    ("period", divecore.period, [arg(st.just(I_UU)), arg(st.floats(0, 6000)), arg(st.floats(-10, 200))], {}),
-    ("solid_angle", divecore.solid_angle, [arg(st.just(I_UU)), arg(st.floats(0, 6000)), arg(st.floats(-10, 200))], {}),
+    ("period", divecore.period, [arg(st.just(I_UU)), arg(huge(st.floats(0, 6000))), arg(huge(st.floats(-10, 200)))], {}),
+    ("solid_angle", divecore.solid_angle,
+     [arg(st.just(I_UU)), arg(huge(st.floats(0, 6000))), arg(huge(st.floats(-10, 200)))], {}),
     ("RigidOrbit", RigidOrbit, [arg(st.just(I_UU)), arg(vec3)], {}),
     ("RigidOrbit.from_energy", RigidOrbit.from_energy,
-     [arg(st.just(I_UU)), arg(st.floats(0, 6000)), arg(st.floats(-10, 200)), arg(floats), arg(ints)], {}),
-    ("RigidOrbit.__call__", ORBIT, [arg(st.floats(-1e6, 1e6))], {}),
+     [arg(st.sampled_from([I_UU, np.diag([1e300, 1.5e300, 2e300]), np.diag([3e-300, 2e-300, 1e-300])])),
+      arg(st.one_of(st.floats(0, 6000), st.sampled_from([9.9e-297, 1e-296, 1e300]))), arg(st.floats(-10, 200)),
+      arg(floats), arg(ints)], {}),
+    ("RigidOrbit.__call__", ORBIT, [arg(huge(st.floats(-1e6, 1e6)))], {}),
     ("aligned_orientation", divecore.aligned_orientation, [arg(vec3)], {}),
     ("somersault_angle", divecore.somersault_angle, [arg(st.just([1.0, 0, 0, 0])), arg(vec3)], {}),
     ("rotation_of", divecore.rotation_of, [arg(st.lists(st.floats(-1, 1), min_size=4, max_size=4))], {}),
     ("Stage.rest", Stage.rest, [arg(words), arg(st.floats(-1, 10))], {}),
     ("Stage.move", Stage.move, [arg(words), arg(st.floats(-1, 10)), arg(words)], {}),
     ("Stage.kick", Stage.kick, [arg(words)], {}),
-    ("Stage.rest_at", Stage.rest_at, [arg(st.lists(angles, max_size=3)), arg(small), arg(words)], {}),
+    ("Stage.rest_at", Stage.rest_at, [arg(shape_lists), arg(small), arg(words)], {}),
     ("Stage.move_between", Stage.move_between,
-     [arg(st.lists(angles, max_size=3)), arg(st.lists(angles, max_size=3)), arg(small), arg(words)], {}),
+     [arg(shape_lists), arg(shape_lists), arg(small), arg(words)], {}),
     ("Stage.kick_between", Stage.kick_between,
-     [arg(st.lists(angles, max_size=3)), arg(st.lists(angles, max_size=3)), arg(words)], {}),
+     [arg(shape_lists), arg(shape_lists), arg(words)], {}),
     ("Stage.with_duration", STAGES[1].with_duration, [arg(st.floats(-1, 10))], {}),
-    ("Stage.shape", STAGES[1].shape, [arg(st.floats(-0.1, 0.3))], {}),
+    ("Stage.shape", STAGES[1].shape, [arg(huge(st.floats(-0.1, 0.3)))], {}),
     ("run", divecore.run, [arg(stage_lists), arg(vec3)],
      {"l": arg(st.floats(-1, 200)), "rtol": arg(st.floats(1e-12, 1e-3)), "atol": arg(st.floats(1e-12, 1e-3)),
       "exact_rigid": arg(st.booleans()), "max_steps": arg(st.integers(-1, 10**5)),
@@ -252,7 +274,7 @@ TARGETS = [
     ("save_body", divecore.save_body, [arg(st.just(BODY)), arg(paths)], {"name": arg(words)}),
     ("load_body", divecore.load_body, [arg(paths)], {}),
     ("frame_times", animation.frame_times, [arg(st.floats(0, 3)), arg(st.floats(-1, 60)), arg(st.floats(-1, 4))], {}),
-    ("geometry.pose", geometry.pose, [arg(st.just(BODY)), arg(st.lists(angles, max_size=3))], {}),
+    ("geometry.pose", geometry.pose, [arg(st.just(BODY)), arg(shape_lists)], {}),
     ("resolve_body", divecore.resolve_body, [arg(words)], {}),
     ("body_from_dict", divecore.body_from_dict, [arg(st.just(divecore.body_to_dict(BODY)))], {}),
     ("combine", divecore.combine, [arg(st.lists(st.tuples(floats, vec3, st.just(np.eye(3))), max_size=3))], {}),
