@@ -10,12 +10,64 @@
 
 #include <algorithm>
 #include <limits>
-#include <stdexcept>
-#include <type_traits>
+#include <new>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
+
+namespace divecore_bindings {
+
+/// The caster of a bound class that refuses an instance whose C++ object was never constructed:
+/// `Stage.__new__(Stage)` makes one (no __init__ ran), and pybind11 would hand the methods
+/// uninitialised memory. Every argument and every `self` of such a class is loaded through it, so
+/// each use is a TypeError instead of a crash or garbage.
+template <class T>
+class checked_caster : public pybind11::detail::type_caster_base<T> {
+ public:
+  bool load(pybind11::handle src, bool convert) {
+    namespace pd = pybind11::detail;
+    if (src) {
+      const pd::type_info* info = pd::get_type_info(typeid(T));
+      if (info && PyType_IsSubtype(Py_TYPE(src.ptr()), info->type)) {
+        const pd::value_and_holder vh = reinterpret_cast<pd::instance*>(src.ptr())->get_value_and_holder(info, false);
+        // Constructed instances, owning or not (a reference into a Body's segments has no
+        // holder), point to their object; one that never ran a constructor points nowhere.
+        if (vh.inst != nullptr && vh.value_ptr() == nullptr) {
+          const std::string name = pybind11::str(pybind11::handle(reinterpret_cast<PyObject*>(info->type)).attr("__name__"));
+          throw pybind11::type_error("this divecore." + name + " is not initialised (made by " + name +
+                                     ".__new__ without a constructor): create it with one of divecore." + name +
+                                     "'s constructors");
+        }
+      }
+    }
+    return pybind11::detail::type_caster_base<T>::load(src, convert);
+  }
+};
+
+}  // namespace divecore_bindings
+
+#define DIVECORE_CHECKED_CASTER(T)                                                           \
+  namespace pybind11::detail {                                                                 \
+  template <>                                                                                  \
+  class type_caster<T> : public divecore_bindings::checked_caster<T> {};                       \
+  }                                                                                            \
+  static_assert(true, "")
+
+DIVECORE_CHECKED_CASTER(divecore::Segment);
+DIVECORE_CHECKED_CASTER(divecore::Body);
+DIVECORE_CHECKED_CASTER(divecore::RigidOrbit);
+DIVECORE_CHECKED_CASTER(divecore::Stage);
+DIVECORE_CHECKED_CASTER(divecore::StageSummary);
+DIVECORE_CHECKED_CASTER(divecore::SequenceSummary);
+DIVECORE_CHECKED_CASTER(divecore::Dive);
+DIVECORE_CHECKED_CASTER(divecore::ScanResult);
+DIVECORE_CHECKED_CASTER(divecore::KickStage);
+DIVECORE_CHECKED_CASTER(divecore::KickCoefficients);
+DIVECORE_CHECKED_CASTER(divecore::KickDive);
+DIVECORE_CHECKED_CASTER(divecore::Som2Twi);
 
 namespace divecore_bindings {
 
@@ -23,18 +75,44 @@ namespace py = pybind11;
 using namespace pybind11::literals;
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-/// Arguments broadcast against each other, as contiguous float64 arrays of one shape.
+/// The most numbers a broadcast argument or result may hold: 2^31 float64 (16 GiB). Beyond it a
+/// ValueError naming the shape; below it an allocation that fails is numpy's MemoryError.
+inline constexpr double kMaxBroadcastValues = 2147483648.0;
+
+inline std::string shape_text(const std::vector<py::ssize_t>& shape) {
+  std::string out = "(";
+  for (std::size_t k = 0; k < shape.size(); ++k) out += (k ? ", " : "") + std::to_string(shape[k]);
+  return out + (shape.size() == 1 ? ",)" : ")");
+}
+
+/// Throws ValueError ("fn: the result would have shape (...) = N numbers, more than the limit of
+/// 2^31") unless `shape` holds at most kMaxBroadcastValues numbers. Counted in double, so that the
+/// product of the extents cannot overflow.
+inline void require_broadcast_size(const char* fn, const std::vector<py::ssize_t>& shape, const char* what = "the result") {
+  double count = 1;
+  for (py::ssize_t d : shape) count *= static_cast<double>(d);
+  if (count > kMaxBroadcastValues) {
+    throw py::value_error(std::string(fn) + ": " + what + " would have shape " + shape_text(shape) + " = " +
+                          divecore::detail::format_value(count) + " numbers, more than the limit of 2^31 = 2147483648");
+  }
+}
+
+/// Arguments broadcast against each other, as contiguous float64 arrays of one shape (no
+/// arguments: the shape (), one point).
 struct Broadcast {
+  std::string fn;
   std::vector<Array> arrays;
   std::vector<py::ssize_t> shape;
   py::ssize_t size = 1;
 
   const double* data(std::size_t k) const { return arrays[k].data(); }
 
-  /// An output array of the broadcast shape followed by `trailing`.
+  /// An output array of the broadcast shape followed by `trailing`: its size checked first
+  /// (require_broadcast_size), a failed allocation is MemoryError.
   Array output(std::vector<py::ssize_t> trailing = {}) const {
     std::vector<py::ssize_t> full = shape;
     full.insert(full.end(), trailing.begin(), trailing.end());
+    require_broadcast_size(fn.c_str(), full);
     return Array(full);
   }
 };
@@ -71,18 +149,27 @@ inline Broadcast broadcast(const char* fn, const std::vector<Named>& args) {
     shapes += (shapes.empty() ? "" : ", ") + name + " " + std::string(py::str(array.attr("shape")));
     converted.append(array);
   }
-  py::tuple together;
+  Broadcast b;
+  b.fn = fn;
+  if (args.empty()) return b;  // a body with no shape coordinates: one point of shape ()
+  py::object together;
   try {
     together = np.attr("broadcast_arrays")(*converted);
   } catch (py::error_already_set& e) {
     if (!e.matches(PyExc_ValueError)) throw;
     throw py::value_error(std::string(fn) + ": the shapes of the arguments do not broadcast: " + shapes);
   }
-  Broadcast b;
-  for (auto item : together) b.arrays.push_back(Array::ensure(item));
-  const Array& first = b.arrays.front();
+  // The broadcast arrays are views; their shape is checked before each is copied to a contiguous
+  // array (numpy raises MemoryError when the copy cannot be allocated).
+  const py::array first = together.cast<py::list>()[0].cast<py::array>();
   b.shape.assign(first.shape(), first.shape() + first.ndim());
-  b.size = first.size();
+  require_broadcast_size(fn, b.shape, "the broadcast arguments");
+  for (auto item : together) {
+    Array a = Array::ensure(np.attr("ascontiguousarray")(item, "dtype"_a = "float64"));
+    if (!a) throw std::bad_alloc();
+    b.arrays.push_back(std::move(a));
+  }
+  b.size = b.arrays.front().size();
   return b;
 }
 
@@ -118,6 +205,28 @@ inline divecore::Shape shape_at(const Broadcast& b, std::size_t first, int dims,
   divecore::Shape s(dims);
   for (int k = 0; k < dims; ++k) s[k] = b.data(first + k)[i];
   return s;
+}
+
+/// A shape argument given as a Python sequence of angles: its length is checked against kMaxShape
+/// before anything is converted (a numpy view of 10^10 numbers would be copied element by element
+/// first), then the conversion itself (make_shape). Not a sequence of real numbers: TypeError.
+inline divecore::Shape shape_from(const py::handle& value, const char* fn, const char* arg) {
+  if (PySequence_Check(value.ptr())) {
+    const Py_ssize_t n = PyObject_Length(value.ptr());
+    if (n < 0) PyErr_Clear();  // not sized (a 0-d array): the conversion below says why
+    if (n > divecore::kMaxShape) {
+      throw py::value_error(std::string(fn) + ": " + arg + " has " + std::to_string(n) + " coordinates, outside [0, " +
+                            std::to_string(divecore::kMaxShape) + "] (at most kMaxShape shape coordinates)");
+    }
+  }
+  std::vector<double> v;
+  try {
+    v = value.cast<std::vector<double>>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(std::string(fn) + ": " + arg + " must be a sequence of real numbers, got " +
+                         std::string(py::str(py::type::of(value).attr("__name__"))));
+  }
+  return divecore::make_shape(v.data(), v.size(), fn, arg);
 }
 
 /// The shape arguments of a Body method, named after the body's coordinates (rates as d<name>).

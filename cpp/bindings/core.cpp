@@ -42,6 +42,9 @@ class Orbit : public divecore::RigidOrbit {
 
 }  // namespace
 
+// The bound RigidOrbit is this subclass: its self is checked like every other class's.
+DIVECORE_CHECKED_CASTER(Orbit);
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "divecore's compiled core: body model, elliptic functions, the rigid body's exact solution, dynamics";
   m.attr("__version__") = divecore::version();
@@ -214,11 +217,10 @@ PYBIND11_MODULE(_core, m) {
       }, "The principal angle p (eq:p) and J = (J_x, J_y, J_z) (eq:J) for shape angles.")
       .def("tilt", [](const divecore::Body& body, const std::string& code) { return divecore::tilt(body, code); },
            "code"_a, "The tilt Theta (eq:tilt) of the impulsive shape change named by an arm code, e.g. 'LU', 'HL'.")
-      .def("tilt_between", [](const divecore::Body& body, const std::vector<double>& from, const std::vector<double>& to) {
-        divecore::Shape a(static_cast<int>(from.size())), c(static_cast<int>(to.size()));
-        for (std::size_t k = 0; k < from.size(); ++k) a[k] = from[k];
-        for (std::size_t k = 0; k < to.size(); ++k) c[k] = to[k];
-        return divecore::tilt(body, a, c);
+      .def("tilt_between", [](const divecore::Body& body, const py::object& start, const py::object& end) {
+        divecore::Shape from = shape_from(start, "Body.tilt_between", "start");
+        divecore::Shape to = shape_from(end, "Body.tilt_between", "end");
+        return divecore::tilt(body, from, to);
       }, "start"_a, "end"_a, "The tilt Theta (eq:tilt) of an impulsive shape change along the straight path start -> end.")
       .def("abduction_constants", [](const divecore::Body& body) { return divecore::AbductionModel(body).constants(); },
            "The constants a_0..a_7 of app:components, derived from the segment data.")

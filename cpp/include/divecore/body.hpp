@@ -26,6 +26,17 @@ inline constexpr double kShapeSlack = 1e-12;
 /// The shape: one angle (radians) per joint coordinate, e.g. (alpha_l, alpha_r).
 using Shape = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxShape, 1>;
 
+/// A Shape from n angles at `data`: throws std::domain_error ("fn: arg has 9 coordinates, outside
+/// [0, 8]") unless n <= kMaxShape, so that no shape is written past its fixed capacity.
+inline Shape make_shape(const double* data, std::size_t n, const char* fn, const char* arg = "shape") {
+  DIVECORE_REQUIRE_IN(n <= static_cast<std::size_t>(kMaxShape), fn,
+                      std::string(arg) + " has " + std::to_string(n) + " coordinates, outside [0, " +
+                          std::to_string(kMaxShape) + "] (at most kMaxShape shape coordinates)");
+  Shape s(static_cast<int>(n));
+  for (std::size_t k = 0; k < n; ++k) s[static_cast<int>(k)] = data[k];
+  return s;
+}
+
 /// Shape-dependent placement of every segment in the overall body frame F_C.
 struct Pose {
   int segments = 0;
@@ -120,9 +131,14 @@ class Body {
 
   /// The momentum shift A = sum_i m_i C_i x dC_i/dt + R_i I~_i Omega_i  (eq:A), for the shape
   /// velocity `rate` (rad/s). A is linear in the rate.
+  /// A rate so large that A overflows (|rate| near 1e308) is std::domain_error, never inf or NaN.
   Eigen::Vector3d momentum_shift(const Shape& shape, const Shape& rate) const {
-    check_rate("Body::momentum_shift", rate);
-    return momentum_shift(pose(shape), rate);
+    const char* fn = "Body::momentum_shift";
+    check_rate(fn, rate);
+    const Eigen::Vector3d a = momentum_shift(pose(shape), rate);
+    DIVECORE_REQUIRE_IN(a.allFinite(), fn,
+                        "rate = " + detail::format_vector(rate) + " is too large: the momentum shift A overflows");
+    return a;
   }
 
   /// I and A together, from one pose (what the equations of motion eq:eom need).

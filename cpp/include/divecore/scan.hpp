@@ -9,6 +9,7 @@
 #include <exception>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -68,7 +69,7 @@ inline ScanPlan validate_scan(const char* fn, const Body& body, const std::vecto
   require_continuous(fn, stages);
   DIVECORE_REQUIRE(axes.size() == 1 || axes.size() == 2, fn, "a scan has one or two axes");
   DIVECORE_REQUIRE_IN(threads >= 0, fn, "threads = " + std::to_string(threads) + " is outside [1, inf) (0: all cores)");
-  require_finite_vector(fn, "L0", L0);
+  require_momentum(fn, "L0", L0);
   DIVECORE_REQUIRE(L0.norm() > 0, fn, "L0 = (0, 0, 0): the momentum must be non-zero");
   for (std::size_t s = 0; s < stages.size(); ++s) {
     if (body.admits(stages[s].start_shape()) && body.admits(stages[s].end_shape())) continue;
@@ -89,6 +90,9 @@ inline ScanPlan validate_scan(const char* fn, const Body& body, const std::vecto
       plan.first_varied = std::min(plan.first_varied, axis.stage);
     } else {
       for (double v : axis.values) require_in(v > 0, fn, "values", v, "(0, inf)");
+      if (axis.parameter == ScanParameter::momentum) {
+        for (double v : axis.values) require_in(v <= kMaxMomentum, fn, "l", v, "(0, 1e150] (l^2 would overflow)");
+      }
       plan.first_varied = 0;
       plan.tabulate = false;  // l sets the time scale of the steps, tau_shape the schedules
     }
@@ -280,21 +284,25 @@ struct ParallelTally {
 /// thread a contiguous block in order: `make_worker()` gives each thread its callable
 /// worker(point, rhs_calls, fallbacks). `cancel`, when set, stops every thread before its next
 /// point; `progress` counts finished points. The first exception of a thread is rethrown after
-/// all have joined. Invariant: which thread runs a point does not change its result.
+/// all have joined. A thread that cannot be started (the system's limit on threads or memory)
+/// stops the others before their next point; once those that started have joined, it is a
+/// std::runtime_error naming how many started. Invariant: which thread runs a point does not
+/// change its result.
 template <class MakeWorker>
 ParallelTally run_parallel(std::size_t points, int threads, const std::atomic<bool>* cancel,
                            std::atomic<std::size_t>* progress, const MakeWorker& make_worker) {
   const int workers = std::max(1, std::min<int>(threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()),
-                                               static_cast<int>(points)));
+                                               static_cast<int>(std::min<std::size_t>(points, 1u << 30))));
   std::vector<long> calls(workers, 0), fallbacks(workers, 0);
   std::vector<std::size_t> done(workers, 0);
   std::vector<std::exception_ptr> errors(workers);
+  std::atomic<bool> abandon{false};  // set when a thread could not be started
   const auto work = [&](int w) {
     try {
       auto worker = make_worker();
       const std::size_t begin = points * w / workers, end = points * (w + 1) / workers;
       for (std::size_t p = begin; p < end; ++p) {
-        if (cancel && cancel->load(std::memory_order_relaxed)) break;
+        if (abandon.load(std::memory_order_relaxed) || (cancel && cancel->load(std::memory_order_relaxed))) break;
         worker(p, calls[w], fallbacks[w]);
         ++done[w];
         if (progress) progress->fetch_add(1, std::memory_order_relaxed);
@@ -307,8 +315,23 @@ ParallelTally run_parallel(std::size_t points, int threads, const std::atomic<bo
     work(0);
   } else {
     std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w) pool.emplace_back(work, w);
+    pool.reserve(workers);
+    std::string failure;
+    for (int w = 0; w < workers; ++w) {
+      try {
+        pool.emplace_back(work, w);
+      } catch (const std::exception& e) {  // std::system_error (EAGAIN), or std::bad_alloc
+        abandon = true;
+        failure = e.what();
+        break;
+      }
+    }
     for (auto& t : pool) t.join();
+    if (abandon) {
+      throw std::runtime_error("scan: could not start thread " + std::to_string(pool.size() + 1) + " of " +
+                               std::to_string(workers) + " (" + failure + "); the " + std::to_string(pool.size()) +
+                               " started were stopped and joined: use fewer threads");
+    }
   }
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
