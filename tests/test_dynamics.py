@@ -205,3 +205,30 @@ def test_run_from_a_pure_twist():
     run = divecore.run([Stage.rest("UU", 0.1)], [0.0, 0.0, -L])
     np.testing.assert_allclose(run.end, [0, 0, -L], atol=1e-9 * L)
     assert run.stages[0].energy == pytest.approx(L**2 / (2 * divecore.Body.frohlich().inertia(math.pi, math.pi)[2, 2]))
+
+
+@pytest.mark.parametrize("code", ["HL", "LU", "HU"])
+@pytest.mark.parametrize("d", [1e-3, 1e-4, 4e-5, 1e-5, 1e-6, 1e-7, 1e-8, 1e-11])
+def test_kick_passing_the_pole(code, d):
+    # A kick whose arc L(u) = R_x(u Theta) L- passes the pole at distance d |L| (at u = 0.37): its
+    # twists and area against the regularised rate integrated in 30 digits, split at the pass.
+    mp = pytest.importorskip("mpmath")
+    mp.mp.dps = 30
+    body = divecore.Body.frohlich()
+    theta = body.tilt(code)
+    for side in (1.0, -1.0):
+        L0 = divecore.rotation_x(-0.37 * theta) @ (L * np.array([d, 0.0, side * math.sqrt(1 - d * d)]))
+        kick = divecore.run([Stage.kick(code)], L0).stages[0]
+        x0, y0, z0 = (mp.mpf(float(c)) for c in L0)
+        eps2 = (mp.mpf(1e-11) * L) ** 2
+
+        def rate(t, area):
+            y, z = y0 * mp.cos(t) - z0 * mp.sin(t), y0 * mp.sin(t) + z0 * mp.cos(t)
+            winding = -x0 * z / (x0**2 + y**2 + eps2)
+            return -L * z * winding if area else winding
+
+        cuts = [0, 0.37 * theta, theta]  # mpmath integrates from 0 to theta along them, either sign
+        winding = mp.quad(lambda t: rate(t, False), cuts, maxdegree=10)
+        area = mp.quad(lambda t: rate(t, True), cuts, maxdegree=10)
+        assert kick.twists == pytest.approx(float(winding) / (2 * math.pi), abs=1e-12)
+        assert kick.area / L**2 == pytest.approx(float(area) / L**2, abs=1e-12)

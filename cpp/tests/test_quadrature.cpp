@@ -96,6 +96,10 @@ void test_area_and_winding_near_the_pole() {
     }
     simpson /= 3.0 * n;
     CHECK_CLOSE(area / (l * l), simpson / (l * l), 1e-10);
+    // The kick's closed form (dynamics.hpp) for the same arc.
+    const auto [kick_area, kick_winding] = detail::kick_area_and_winding(L0, L1, theta, l);
+    CHECK_CLOSE(kick_winding, turn, 1e-12);
+    CHECK_CLOSE(kick_area / (l * l), simpson / (l * l), 1e-10);
   }
 }
 

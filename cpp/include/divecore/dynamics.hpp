@@ -174,9 +174,37 @@ inline bool well_conditioned(const RigidOrbit& orbit) {
   return std::hypot(L0.x(), L0.y()) > 1e-6 * orbit.momentum();
 }
 
+/// The area and winding of a kick's arc L(u) = R_x(u Theta) L0, u in [0, 1], in closed form, with
+/// the regularised rate of longitude_rate (so that they are what integrating that rate gives). On
+/// the arc L_x = x0 and |L| are constant, and with c^2 = x0^2 + eps^2, eps = kPoleRadius |L|,
+/// R^2 = c^2 + L_y^2 + L_z^2 and psi(L) = atan((R - c) L_y L_z / (c L_z^2 + R L_y^2)):
+///   winding = (x0 / c) (atan(y1 / c) - atan(y0 / c)),
+///   area    = (l x0 / c) ((R - c) Theta + R (psi(L0) - psi(L1)))
+/// (the rate is -x0 dy / (c^2 + y^2) and -l L_z times it; the area's primitive in the angle beta of
+/// (L_y, L_z) = r (-sin beta, cos beta) is (l x0 / c) (R atan((R / c) tan beta) - c beta), taken
+/// continuously as R beta - R psi). The closest approach to the pole, |x0| where L_y = 0, needs no
+/// resolving: both are exact to rounding however near the arc passes.
+inline std::pair<double, double> kick_area_and_winding(const Eigen::Vector3d& L0, const Eigen::Vector3d& L1,
+                                                       double theta, double l) {
+  const double x0 = L0.x();
+  if (x0 == 0) return {0.0, 0.0};  // on a meridian: lambda is constant (the rate is 0, as integrated)
+  const double r2 = L0.y() * L0.y() + L0.z() * L0.z();
+  const double eps2 = kPoleRadius * kPoleRadius * (x0 * x0 + r2);
+  const double c = std::sqrt(x0 * x0 + eps2), R = std::sqrt(c * c + r2);
+  const double winding = (x0 / c) * (std::atan(L1.y() / c) - std::atan(L0.y() / c));
+  const double excess = r2 / (R + c);  // R - c without cancellation
+  const auto psi = [&](const Eigen::Vector3d& L) {
+    const double below = c * L.z() * L.z() + R * L.y() * L.y();
+    return below > 0 ? std::atan(excess * L.y() * L.z() / below) : 0.0;
+  };
+  const double area = (l * x0 / c) * (excess * theta + R * (psi(L0) - psi(L1)));
+  return {area, winding};
+}
+
 /// A kick (eq:Lkick): L+ = R_x(Theta) L- with Theta of eq:tilt, q+ = q- R_x(-Theta), the kick's
-/// dynamic phase -L_x Theta / l, and the area and winding of the arc L(u) = R_x(u Theta) L-.
-/// Instantaneous: duration 0, energy the energy after it. `s` holds the start (L0, q0).
+/// dynamic phase -L_x Theta / l, and the area and winding of the arc L(u) = R_x(u Theta) L- in
+/// closed form (kick_area_and_winding). Instantaneous: duration 0, energy the energy after it.
+/// `s` holds the start (L0, q0).
 inline void run_kick(const Body& body, const Stage& stage, double l, StageSummary& s) {
   const Eigen::Vector3d L0 = s.start;
   const double theta = tilt(body, stage.start_shape(), stage.end_shape());
@@ -184,12 +212,7 @@ inline void run_kick(const Body& body, const Stage& stage, double l, StageSummar
   const Eigen::Vector4d turn(std::cos(-theta / 2), std::sin(-theta / 2), 0, 0);
   s.end_orientation = quaternion_product(s.start_orientation, turn).normalized();
   s.dynamic_phase = -L0.x() * theta / l;
-  const auto [area, winding] = area_and_winding(
-      [&](double u) {
-        const Eigen::Vector3d L = rotation_x(u * theta) * L0;
-        return std::make_pair(L, Eigen::Vector3d(theta * Eigen::Vector3d::UnitX().cross(L)));
-      },
-      l, 8);
+  const auto [area, winding] = kick_area_and_winding(L0, s.end, theta, l);
   s.area = area;
   s.twists = winding / two_pi;
   finish_summary(s, body, stage, l);
