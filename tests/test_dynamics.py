@@ -207,6 +207,62 @@ def test_run_from_a_pure_twist():
     assert run.stages[0].energy == pytest.approx(L**2 / (2 * divecore.Body.frohlich().inertia(math.pi, math.pi)[2, 2]))
 
 
+# Passes near the pole (the body z axis, where the longitude's gauge is singular): exact rests and
+# kicks against integrated stages and a closed form, however near the path passes.
+
+def _rigid_body(moments=(3.25, 2.5, 1.5), frame=(0.0, 1.0, 0.0), angle=1.0):
+    # A rigid trunk of principal moments `moments` turned by `angle` about `frame`, and a negligible limb.
+    axis = np.array(frame) / np.linalg.norm(frame)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    R = np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
+    trunk = divecore.Segment("trunk", 50.0, R @ np.diag(moments) @ R.T)
+    limb = divecore.Segment("limb", 1e-3, np.diag([2e-6, 2e-6, 1e-6]), parent=0, coordinate=0)
+    return divecore.Body([trunk, limb], ["alpha"])
+
+
+def _same_rest(stage, L0, body, tol=1e-9):
+    numeric = divecore.run([stage], L0, body=body, rtol=1e-13, atol=1e-13)
+    exact = divecore.run([stage], L0, body=body, exact_rigid=True)
+    l = np.linalg.norm(L0)
+    assert exact.twists == pytest.approx(numeric.twists, abs=tol)
+    assert exact.area / l**2 == pytest.approx(numeric.area / l**2, abs=tol)
+    assert exact.somersaults == pytest.approx(numeric.somersaults, abs=tol)
+    q, p = np.array(exact.end_orientation), np.array(numeric.end_orientation)
+    assert min(np.linalg.norm(q - p), np.linalg.norm(q + p)) < tol
+    np.testing.assert_allclose(exact.end, numeric.end, atol=tol * l)
+    return exact
+
+
+def test_exact_rest_near_the_pole_hypothesis_case():
+    # Found by hypothesis: the orbit passes 1.5e-4 |L| from the body z axis; the exact rest's
+    # quadrature used to miss the pass (-1.0924 twists against -1.0000, and the orientation with it).
+    body = _rigid_body()
+    L0 = 10 * np.array([0.0, 0.0625, 1.0]) / np.linalg.norm([0.0, 0.0625, 1.0])
+    T = divecore.RigidOrbit(body.inertia(0.0), L0).period
+    exact = _same_rest(Stage.rest_at([0.0], T), L0, body)
+    assert exact.twists == pytest.approx(-1.0, abs=1e-12)  # a twisting orbit winds once per period
+
+
+def _through(inertia, d, phi, l=L):
+    # A start half a period before the orbit passes l (d cos phi, d sin phi, -sqrt(1 - d^2)).
+    orbit = divecore.RigidOrbit(inertia, l * np.array([d * math.cos(phi), d * math.sin(phi), -math.sqrt(1 - d * d)]))
+    return orbit(-0.5 * orbit.period), orbit.period
+
+
+@pytest.mark.parametrize("d", [1e-3, 1e-4, 1e-5, 3e-6, 1e-6, 1e-7, 1e-8])
+@pytest.mark.parametrize("which", ["UD", "rigid"])
+def test_exact_rest_passing_the_pole(which, d):
+    # Exact rests over 1.3 periods through a pass at distance d |L| from the pole against the
+    # integrator (before the fix an exact UD rest lost up to pi below ~3e-6 |L|).
+    body = divecore.Body.frohlich() if which == "UD" else _rigid_body()
+    shape = [math.pi, 0.0] if which == "UD" else [0.0]
+    for phi in (0.3, 2.0):
+        L0, T = _through(body.inertia(*shape), d, phi)
+        passing = divecore.RigidOrbit(body.inertia(*shape), L0)(0.5 * T)
+        assert math.hypot(passing[0], passing[1]) == pytest.approx(d * L, rel=1e-6, abs=1e-13 * L)
+        _same_rest(Stage.rest_at(shape, 1.3 * T), L0, body)
+
+
 @pytest.mark.parametrize("code", ["HL", "LU", "HU"])
 @pytest.mark.parametrize("d", [1e-3, 1e-4, 4e-5, 1e-5, 1e-6, 1e-7, 1e-8, 1e-11])
 def test_kick_passing_the_pole(code, d):

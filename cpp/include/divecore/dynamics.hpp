@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -38,7 +39,7 @@ struct RunOptions {
   double atol = 1e-10;
   long max_steps = 1000000;  ///< most steps per stage
   /// Rest stages from the exact solution (RigidOrbit) instead of integration: L, E, the phases and
-  /// the orientation exactly; the area and the winding by adaptive Gauss-Kronrod quadrature. Rests whose
+  /// the orientation exactly; the area and the winding as exact_area_and_winding says. Rests whose
   /// exact representation is ill-conditioned (near the separatrix or the body z axis) are integrated.
   bool exact_rigid = false;
 };
@@ -151,7 +152,9 @@ inline void finish_summary(StageSummary& s, const Body& body, const Stage& stage
 
 /// Area and longitude increments along a path L(u), u in [0, 1], given dL/du: adaptive
 /// Gauss-Kronrod from `panels` panels to 1e-13 l^2 and 1e-13 rad, or 1e-13 of a panel's value
-/// (the rates peak where L passes near the body z axis, the gauge's pole).
+/// (the rates peak where L passes near the body z axis, the gauge's pole, and a peak narrower than
+/// a panel's nodes can be missed: kicks and exact rests do not use it, see kick_area_and_winding
+/// and exact_area_and_winding; the tests compare against it where the peak sits at a panel's end).
 template <class Path>
 std::pair<double, double> area_and_winding(const Path& path, double l, int panels) {
   const auto rates = [&](double u) {
@@ -219,10 +222,150 @@ inline void run_kick(const Body& body, const Stage& stage, double l, StageSummar
   s.energy = s.end_energy;
 }
 
+/// A local extremum of L_z^2 along an exact orbit: a closest approach to the body z axis (the
+/// pole; rho^2 = L_x^2 + L_y^2 = l^2 - L_z^2 is least) or a farthest point from it.
+struct PoleExtremum {
+  double time;
+  bool closest;
+};
+
+/// At most kMaxPoleExtrema extrema, without allocating: a period has at most 12 (the orbit, a
+/// sphere cut by an ellipsoid, meets the plane L_z = 0 in at most 4 points and the quadric cone
+/// (L x I^-1 L)_z = 0 in at most 8), and a span is at most a period and two steps.
+inline constexpr int kMaxPoleExtrema = 64;
+struct PoleExtrema {
+  std::array<PoleExtremum, kMaxPoleExtrema> at{};
+  int size = 0;
+};
+
+/// The local extrema of L_z^2 in (from, to) along `orbit`: where L_z (L x I^-1 L)_z, half its
+/// derivative, changes sign. Found between `samples` equal steps (the orbit varies on the scale of a
+/// period, also near the separatrix for 1 - m >= 1e-6, and L_z^2 has at most 12 extrema per
+/// period: 256 steps per period resolve them) and refined by bisection to rounding (~1e-16 of a
+/// period, far below a pass's width rho / |dL/dt|). Beyond kMaxPoleExtrema (rounding noise where
+/// the sign is ~0) further extrema are not kept.
+inline PoleExtrema pole_extrema(const RigidOrbit& orbit, const Eigen::Matrix3d& inverse, double from, double to,
+                                long samples) {
+  PoleExtrema found;
+  if (orbit.resting() || !(to > from)) return found;
+  const auto rising = [&](double t) {
+    const Eigen::Vector3d L = orbit(t);
+    return L.z() * (L.x() * inverse.row(1).dot(L) - L.y() * inverse.row(0).dot(L)) > 0;
+  };
+  double t0 = from;
+  bool up0 = rising(t0);
+  for (long i = 1; i <= samples; ++i) {
+    const double t1 = i == samples ? to : from + (to - from) * static_cast<double>(i) / samples;
+    const bool up1 = rising(t1);
+    if (up0 != up1) {
+      double lo = t0, hi = t1;  // rising(lo) == up0 != rising(hi)
+      for (int k = 0; k < 200; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        if (!(lo < mid && mid < hi)) break;
+        (rising(mid) == up0 ? lo : hi) = mid;
+      }
+      if (found.size < kMaxPoleExtrema) found.at[found.size++] = {0.5 * (lo + hi), up0};
+    }
+    t0 = t1;
+    up0 = up1;
+  }
+  return found;
+}
+
+/// The change of the winding that the regularisation of longitude_rate makes over a pass of the
+/// pole at distance d, speed v and time t* (straight, as any pass is within the few d where the
+/// change accrues), for the times [0, span]: with s = v (t - t*) and c^2 = d^2 + eps^2 the rate
+/// d v / (c^2 + s^2) instead of d v / (d^2 + s^2) sweeps (d / c) atan(s / c) instead of atan(s / d),
+/// sign = the sense of the pass. The whole pass: -pi (1 - d / c) (docs/conventions.md).
+inline double regularised_sweep_change(double d, double v, double time, double span, double eps, int sign) {
+  const double c = std::sqrt(d * d + eps * eps), below = eps * eps / (c + d);  // c - d
+  const auto change = [&](double s) {  // (d / c) atan(s / c) - atan(s / d), without cancellation
+    return -(below / c) * std::atan(s / c) + std::atan(-s * below / (c * d + s * s));
+  };
+  return sign * (change(v * (span - time)) - change(-v * time));
+}
+
+/// The area and winding of the exact orbit over [0, span] (a period, or a rest's remainder). The
+/// time is cut at the extrema of L_z^2 (pole_extrema): on each piece L_z keeps its sign sigma and
+/// rho is monotone, so that a pass of the pole comes only at a piece's end. On a piece
+///   winding = the change of atan2(L_y, L_x) between its ends, unwrapped: plus 2 pi k with k the
+///             whole turns, rounded from a coarse quadrature of the rate (to 1e-3 of its value:
+///             rounding noise in L near the pole, ~1e-16 l / rho relative, rules out a fine one);
+///   area    = -sigma l^2 winding + sigma l int (L_x L_y' - L_y L_x') / (l + sigma L_z) dt
+/// (-l L_z dlambda = -sigma l^2 dlambda + sigma l (L x dL)_z / (l + sigma L_z) on the sphere: the
+/// second rate is smooth where L_z has the sign sigma, integrated by adaptive Gauss-Kronrod to
+/// 1e-13 l^2). Then each pass within 1e-4 |L| of the pole gets the change its regularisation makes
+/// (regularised_sweep_change; below 1e-13 rad farther out), so that the result is what integrating
+/// longitude_rate gives (as for integrated stages and kicks), exact to rounding however near the
+/// orbit passes the pole. `regularisation` is the part of the area that the regularisation makes
+/// (the true area is area - regularisation: the orientation is rebuilt from it).
+struct ExactSweep {
+  double area = 0, winding = 0, regularisation = 0;
+};
+
+inline ExactSweep exact_area_and_winding(const RigidOrbit& orbit, const Eigen::Matrix3d& inverse, double l,
+                                         double span) {
+  ExactSweep sweep;
+  if (orbit.resting() || !(span > 0)) return sweep;
+  const double T = orbit.period();
+  const long samples = std::isfinite(T) ? std::max(8L, static_cast<long>(std::ceil(256 * span / T))) : 256;
+  const double step = span / samples;
+  // Extrema a step beyond the ends too: a pass just outside [0, span] still changes the regularised sweep.
+  const PoleExtrema extrema = pole_extrema(orbit, inverse, -step, span + step, samples + 2);
+  std::array<double, kMaxPoleExtrema + 2> cuts{};
+  int count = 0;
+  cuts[count++] = 0.0;
+  for (int k = 0; k < extrema.size; ++k) {
+    if (extrema.at[k].time > 0 && extrema.at[k].time < span) cuts[count++] = extrema.at[k].time;
+  }
+  cuts[count++] = span;
+  const auto rate = [&](const Eigen::Vector3d& L) {
+    const Eigen::Vector3d Ldot = L.cross(inverse * L);
+    return L.x() * Ldot.y() - L.y() * Ldot.x();  // (L x dL/dt)_z
+  };
+  for (int k = 0; k + 1 < count; ++k) {
+    const double from = cuts[k], to = cuts[k + 1];
+    if (!(to > from)) continue;
+    const Eigen::Vector3d La = orbit(from), Lb = orbit(to);
+    const double sigma = (La.z() * La.z() >= Lb.z() * Lb.z() ? La.z() : Lb.z()) >= 0 ? 1.0 : -1.0;
+    const int panels = std::max(1, static_cast<int>(std::ceil(std::isfinite(T) ? 16 * (to - from) / T : 64.0)));
+    const double coarse = integrate_adaptive(
+        [&](double t) {
+          const Eigen::Vector3d L = orbit(t);
+          return Eigen::Matrix<double, 1, 1>(longitude_rate(L, L.cross(inverse * L)));
+        },
+        from, to, Eigen::Matrix<double, 1, 1>(1e-6), 1e-3, panels, 60)[0];
+    double turn = std::atan2(Lb.y(), Lb.x()) - std::atan2(La.y(), La.x());
+    turn += two_pi * std::round((coarse - turn) / two_pi);
+    const double smooth = integrate_adaptive(
+        [&](double t) {
+          const Eigen::Vector3d L = orbit(t);
+          return Eigen::Matrix<double, 1, 1>(sigma * l * rate(L) / (l + sigma * L.z()));
+        },
+        from, to, Eigen::Matrix<double, 1, 1>(1e-13 * l * l), 1e-13, panels, 60)[0];
+    sweep.winding += turn;
+    sweep.area += -sigma * l * l * turn + smooth;
+  }
+  const double eps = kPoleRadius * l;
+  for (int k = 0; k < extrema.size; ++k) {
+    const PoleExtremum& e = extrema.at[k];
+    if (!e.closest) continue;
+    const Eigen::Vector3d L = orbit(e.time), Ldot = L.cross(inverse * L);
+    const double d = std::hypot(L.x(), L.y());
+    if (!(d < 1e-4 * l)) continue;
+    const double change = regularised_sweep_change(d, std::hypot(Ldot.x(), Ldot.y()), e.time, span, eps,
+                                                   rate(L) >= 0 ? 1 : -1);
+    sweep.winding += change;
+    sweep.regularisation += -(L.z() >= 0 ? 1 : -1) * l * l * change;
+  }
+  sweep.area += sweep.regularisation;
+  return sweep;
+}
+
 /// A rest from the exact solution `orbit` (sec:eqsystem) through s.start: L(tau) and E exactly,
-/// the dynamic phase 2 E tau / l, the area and winding by adaptive quadrature of one period (the
-/// rates are T-periodic, so whole periods count once and the work does not grow with tau) and of
-/// the remainder, and the orientation by reconstruction. Precondition: well_conditioned(orbit).
+/// the dynamic phase 2 E tau / l, the area and winding of one period (the rates are T-periodic, so
+/// whole periods count once and the work does not grow with tau) and of the remainder
+/// (exact_area_and_winding), and the orientation by reconstruction. Precondition: well_conditioned(orbit).
 inline void run_exact_rest(const Body& body, const Stage& stage, const RigidOrbit& orbit, double l, StageSummary& s) {
   const Eigen::Vector3d L0 = s.start;
   const Eigen::Matrix3d inverse = body.inertia(stage.start_shape()).inverse();
@@ -231,33 +374,29 @@ inline void run_exact_rest(const Body& body, const Stage& stage, const RigidOrbi
   s.energy = orbit.energy();
   s.dynamic_phase = 2 * orbit.energy() * tau / l;
   const double T = orbit.period();
-  const auto over = [&](double span) {  // [0, span], 16 panels per period
-    return area_and_winding(
-        [&](double u) {
-          const Eigen::Vector3d L = orbit(u * span);
-          return std::make_pair(L, Eigen::Vector3d(span * L.cross(inverse * L)));
-        },
-        l, std::max(1, static_cast<int>(std::ceil(std::isfinite(T) ? 16 * span / T : 64.0))));
-  };
+  const auto over = [&](double span) { return exact_area_and_winding(orbit, inverse, l, span); };
   const double periods = std::isfinite(T) ? std::floor(tau / T) : 0.0;
   const double remainder = tau - periods * T;
-  double area = 0, winding = 0;
+  double area = 0, winding = 0, regularisation = 0;
   if (periods > 0) {
-    const auto [a, w] = over(T);
-    area = periods * a;
-    winding = periods * w;
+    const ExactSweep one = over(T);
+    area = periods * one.area;
+    winding = periods * one.winding;
+    regularisation = periods * one.regularisation;
   }
   if (remainder > 0) {
-    const auto [a, w] = over(remainder);
-    area += a;
-    winding += w;
+    const ExactSweep rest = over(remainder);
+    area += rest.area;
+    winding += rest.winding;
+    regularisation += rest.regularisation;
   }
   s.area = area;
   s.twists = winding / two_pi;
   // Orientation by reconstruction: R(t) = P R_y(phi(t)) G(L(t)), P = R0 G(L0)^t, and
-  // phi = dynamic phase - A / l^2 (Cabrera in the area's gauge, eq:cab; orientation.hpp).
+  // phi = dynamic phase - A / l^2 (Cabrera in the area's gauge, eq:cab; orientation.hpp), with the
+  // true area: the orientation is gauge-free, and does not take the regularisation's change.
   const Eigen::Matrix3d P = rotation_of(s.start_orientation) * somersault_gauge(L0).transpose();
-  const double phi = s.dynamic_phase - s.area / (l * l);
+  const double phi = s.dynamic_phase - (s.area - regularisation) / (l * l);
   const Eigen::Matrix3d R = P * Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitY()).toRotationMatrix() * somersault_gauge(s.end);
   s.end_orientation = quaternion_of(R);
   if (s.end_orientation.dot(s.start_orientation) < 0) s.end_orientation = -s.end_orientation;
