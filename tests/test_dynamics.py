@@ -278,7 +278,7 @@ def test_kick_passing_the_pole(code, d):
         x0, y0, z0 = (mp.mpf(float(c)) for c in L0)
         eps2 = (mp.mpf(1e-11) * L) ** 2
 
-        def rate(t, area):
+        def rate(t, area, x0=x0, y0=y0, z0=z0, eps2=eps2):
             y, z = y0 * mp.cos(t) - z0 * mp.sin(t), y0 * mp.sin(t) + z0 * mp.cos(t)
             winding = -x0 * z / (x0**2 + y**2 + eps2)
             return -L * z * winding if area else winding
