@@ -10,9 +10,12 @@ from divecore.cli import main
 
 def test_list(capsys):
     assert main(["plot", "--list"]) == 0
-    out = capsys.readouterr().out
-    for name in plots.FIGURES:
-        assert name in out
+    lines = capsys.readouterr().out.splitlines()
+    # one line per figure: a name divecore plot takes, then its whole one-line description
+    assert [line.split()[0] for line in lines] == list(plots.FIGURES)
+    for line, figure in zip(lines, plots.FIGURES.values()):
+        assert line.split(None, 1)[1] == figure.description
+        assert len(line) <= 100 and not figure.description.endswith((",", ";", " (", "..."))
 
 
 @pytest.mark.parametrize("suffix", ["png", "svg", "pdf"])
