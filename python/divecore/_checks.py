@@ -17,7 +17,18 @@ def real(name: str, value: Any) -> float:
     """A real number (not a bool, not text) as a float."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
-    return float(value)
+    try:
+        return float(value)
+    except OverflowError:  # an integer beyond the largest float
+        raise ValueError(f"{name} = {_short(value)} is too large to be a float (at most 1.8e308)") from None
+
+
+def _short(value: Any) -> str:
+    """A number as text of at most 40 characters (a 400-digit integer is shown by its digit count)."""
+    if isinstance(value, int) and value.bit_length() >= 128:
+        return f"<an integer of {len(str(abs(value)))} digits>"
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
 
 
 def positive(name: str, value: Any) -> float:
@@ -48,12 +59,13 @@ def whole(name: str, value: Any, lower: int, upper: int = INT_MAX) -> int:
     """An integer in [lower, upper]; a float is accepted when it is a whole number."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a whole number, got {type(value).__name__}")
-    if not float(value).is_integer():
-        raise ValueError(f"{name} = {value!r} is not a whole number")
-    value = int(value)
+    if not isinstance(value, numbers.Integral):  # a float (or another real): whole and finite
+        if not float(value).is_integer():
+            raise ValueError(f"{name} = {value!r} is not a whole number")
+    value = int(value)  # exact for any integer, however large
     if not lower <= value <= upper:
         bound = "inf)" if upper >= INT_MAX else f"{upper}]"
-        raise ValueError(f"{name} = {value} is outside [{lower}, {bound}")
+        raise ValueError(f"{name} = {_short(value)} is outside [{lower}, {bound}")
     return value
 
 

@@ -245,7 +245,8 @@ def build_dive(
     Raises DiveImpossible (a ValueError) with the reason when the mechanism cannot give the dive
     (too few twists for this l * tau_shape, too few somersaults for the twists, no twisting orbit).
     """
-    if isinstance(twists, numbers.Real) and not isinstance(twists, bool) and not float(twists).is_integer():
+    fractional = isinstance(twists, numbers.Real) and not isinstance(twists, (bool, numbers.Integral))
+    if fractional and not float(twists).is_integer():
         raise ValueError(f"twists = {twists} must be a whole number (the dive returns to pure somersault)")
     twists = _checks.whole("twists", twists, 1)
     body = resolve_body(body)

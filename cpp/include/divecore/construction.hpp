@@ -164,9 +164,17 @@ inline void check_dive(const char* fn, Dive& dive, const Body& body) {
   const double tolerance = 1e3 * std::max(request.rtol, request.atol);
   const double somersault_tolerance = std::max(1e-9, 10 * std::max(request.rtol, request.atol));
   if (construction_error > somersault_tolerance || dive.return_error > tolerance || dive.twist_error > tolerance) {
-    throw std::runtime_error(std::string(fn) + ": the constructed dive fails its checks (somersault error " +
-                             format_value(construction_error) + ", return error " + format_value(dive.return_error) +
-                             ", twist error " + format_value(dive.twist_error) + ")");
+    // The moves' integration error, amplified by large l * tau_shape, exceeds what the checks allow:
+    // the dive cannot be verified, so it is refused with the numbers (a tighter rtol scales both).
+    std::ostringstream why;
+    why.precision(3);
+    why << request.somersaults << " somersaults with " << request.twists << " twist" << (request.twists == 1 ? "" : "s")
+        << " at l * tau_shape = " << request.l * request.shape_time
+        << " cannot be verified: the constructed dive misses its checks (return to pure somersault within "
+        << dive.return_error << " l, twists within " << dive.twist_error << ", somersaults within " << construction_error
+        << "; allowed " << tolerance << ", " << tolerance << ", " << somersault_tolerance << " at rtol " << request.rtol
+        << "): the moves amplify the integration error at this l * tau_shape; ask for a smaller l or a shorter shape time";
+    throw DiveImpossible(why.str());
   }
   if (dive.somersault_error > std::max(1e-6, somersault_tolerance)) {
     std::ostringstream why;

@@ -413,29 +413,70 @@ def save_body(body: Body, path: str | os.PathLike, *, name: str | None = None) -
         f.write("\n")
 
 
+#: the largest body file read, bytes (a body of a few hundred segments is a few hundred kB)
+MAX_FILE_SIZE = 16 * 2**20
+
+
+def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    """A JSON object whose keys are unique (json's default keeps the last of a repeated key)."""
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in out:
+            raise ValueError(f"the key {key!r} appears twice in one object")
+        out[key] = value
+    return out
+
+
+def _read(p: str) -> bytes:
+    """The bytes of a regular file of at most MAX_FILE_SIZE (never a FIFO, device or directory)."""
+    import stat
+
+    with open(p, "rb", opener=lambda name, flags: os.open(name, flags | getattr(os, "O_NONBLOCK", 0))) as f:
+        info = os.fstat(f.fileno())
+        if not stat.S_ISREG(info.st_mode):
+            raise ValueError(f"{p}: not a regular file (a body file is read from a file, not a pipe or device)")
+        if info.st_size > MAX_FILE_SIZE:
+            raise ValueError(f"{p}: {info.st_size} bytes is more than a body file may have ({MAX_FILE_SIZE})")
+        data = f.read(MAX_FILE_SIZE + 1)
+    if len(data) > MAX_FILE_SIZE:
+        raise ValueError(f"{p}: more than a body file may have ({MAX_FILE_SIZE} bytes)")
+    return data
+
+
 def load_body(path: str | os.PathLike) -> Body:
     """Read a body file: .json, or .toml when ``tomllib`` is available (Python >= 3.11). In TOML the
-    trunk's ``parent`` is omitted (TOML has no null) and segments are ``[[segments]]`` tables."""
+    trunk's ``parent`` is omitted (TOML has no null) and segments are ``[[segments]]`` tables. The file
+    must be a regular file of at most MAX_FILE_SIZE bytes, UTF-8, with no key given twice."""
     p = _checks.path("path", path)
     low = p.lower()
-    if low.endswith(".json"):
-        with open(p, encoding="utf-8") as f:
+    if not low.endswith((".json", ".toml")):
+        raise ValueError(f"path: a body file must end in .json or .toml, got {p!r}")
+    data = _read(p)
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise ValueError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    try:
+        if low.endswith(".json"):
             try:
-                d = json.load(f)
+                d = json.loads(text, object_pairs_hook=_no_duplicates)
             except json.JSONDecodeError as e:
                 raise ValueError(f"{p}: not valid JSON: {e}") from None
-    elif low.endswith(".toml"):
-        try:
-            import tomllib
-        except ImportError:  # pragma: no cover - Python < 3.11
-            raise ValueError(f"{p}: TOML body files need Python >= 3.11 (tomllib); use JSON") from None
-        with open(p, "rb") as f:
+        else:
             try:
-                d = tomllib.load(f)
+                import tomllib
+            except ImportError:  # pragma: no cover - Python < 3.11
+                raise ValueError(f"{p}: TOML body files need Python >= 3.11 (tomllib); use JSON") from None
+            try:
+                d = tomllib.loads(text)
             except tomllib.TOMLDecodeError as e:
                 raise ValueError(f"{p}: not valid TOML: {e}") from None
-    else:
-        raise ValueError(f"path: a body file must end in .json or .toml, got {p!r}")
+    except RecursionError:
+        raise ValueError(f"{p}: nested too deeply to be a body file") from None
+    except ValueError as e:
+        if str(e).startswith(p):
+            raise
+        raise ValueError(f"{p}: {e}") from None
     try:
         return body_from_dict(d)
     except ValueError as e:
