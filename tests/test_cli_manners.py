@@ -286,7 +286,7 @@ def test_every_kick_table_keeps_its_columns_and_rows():
 
 
 def test_dive_513XD_is_the_readme_block():
-    readme = Path(divecore.__file__).resolve().parents[2] / "README.md"
+    readme = Path(__file__).resolve().parent.parent / "README.md"  # the repository's, not the installed package's
     text = readme.read_text(encoding="utf-8")
     block = text[text.index("$ divecore dive 513XD\n") + len("$ divecore dive 513XD\n"):]
     block = block[:block.index("```")]
