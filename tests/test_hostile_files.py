@@ -86,3 +86,21 @@ def test_a_dive_that_cannot_be_verified_is_refused_with_the_reason():
     # At l * tau_shape = 150 the moves amplify the integration error past the construction's checks.
     with pytest.raises(divecore.DiveImpossible, match=r"cannot be verified: .*return to pure somersault within"):
         divecore.build_dive(6, 12, 600)
+
+
+@pytest.mark.parametrize("call, error, message", [
+    (lambda: divecore.run([], orientation=[2.0, 0.0, 0.0, 0.0]), ValueError, "must be a unit quaternion"),
+    (lambda: divecore.plots.animation.frames([[]]), TypeError, r"stages\[0\] must be a divecore.Stage"),
+])
+def test_small_holes(call, error, message):
+    with pytest.raises(error, match=message):
+        call()
+
+
+def test_figure_arguments_are_checked(tmp_path):
+    pytest.importorskip("matplotlib")
+    with pytest.raises(ValueError, match=r"samples = 3 is outside \[16"):
+        divecore.plots.rigid.rigidorbit(samples=3)
+    for dpi in (float("nan"), 1e5, 0):
+        with pytest.raises(ValueError, match="dpi = "):
+            divecore.plots.render("E5tk", tmp_path / "x.png", dpi=dpi)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -51,6 +52,8 @@ def _start(body: BodyLike, L0, l: float, orientation):
         q0 = _checks.array("orientation", orientation)
     if q0.shape != (4,):
         raise ValueError(f"orientation must be a quaternion of shape (4,), got {q0.shape}")
+    if not (np.all(np.isfinite(q0)) and abs(math.hypot(*q0) - 1.0) <= 1e-6):  # the core's tolerance
+        raise ValueError(f"orientation = {q0.tolist()} must be a unit quaternion (| |q| - 1 | <= 1e-6)")
     return body, L0, q0
 
 

@@ -68,6 +68,7 @@ def render(name: str, path: str | os.PathLike[str], *, dpi: float = 150, **optio
     suffix = os.path.splitext(os.fspath(path))[1].lower().lstrip(".")
     if suffix not in FORMATS:
         raise ValueError(f"path {os.fspath(path)!r}: the format .{suffix} is not one of .png, .pdf, .svg")
+    dpi = _checks.bounded("dpi", dpi, 10, 2400)  # dots per inch: 2400 at A4 is already 20000 pixels wide
     unknown = sorted(set(options) - option_names())
     if unknown:
         raise TypeError(f"render(): unknown option(s) {unknown}; the figures take {sorted(option_names())}")

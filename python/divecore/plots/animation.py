@@ -141,7 +141,9 @@ def _total_time(source) -> float:
     if hasattr(source, "t") and hasattr(source, "q"):
         t = np.asarray(source.t, dtype=float)
         return float(t[-1] - t[0])
-    return float(sum(s.duration for s in source))
+    from ..dynamics import _stages
+
+    return float(sum(s.duration for s in _stages(source)))
 
 
 def _motion(source, times: np.ndarray, body: BodyLike, l: float | None) -> _Motion:
@@ -154,7 +156,9 @@ def _motion(source, times: np.ndarray, body: BodyLike, l: float | None) -> _Moti
     name = getattr(source, "name", None) or ""
     if l is None:
         l = float(getattr(source, "l", 100.0))
-    stages = list(source.stages if hasattr(source, "stages") else source)
+    from ..dynamics import _stages
+
+    stages = _stages(source.stages if hasattr(source, "stages") else source)
     if not stages:
         raise ValueError("dive_or_stages has no stages")
     grid = np.unique(times)

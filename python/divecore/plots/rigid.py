@@ -56,7 +56,7 @@ def rigidorbit(l: float = 100.0, body: BodyLike = None, samples: int = 400, **_i
     """fig:rigidorbit: the orbit L_3(t) of the rigid DU shape through R_x(-X) l (eq:L30), a
     counterclockwise twisting somersault. Lines: [0] the orbit over one period, [1] its start L_3(0),
     [2] the pure somersault l."""
-    samples = check_samples(samples)
+    samples = check_samples(samples, low=16)  # the direction arrow reads the samples an eighth in
     body = resolve_body(body)
     X = -body.tilt("LU")
     P, orbit = orbit_points(body.inertia(*rest_shape("DU")), _core.rotation_x(-X) @ np.array([0.0, l, 0.0]), samples)
