@@ -19,17 +19,7 @@ import divecore
 from divecore import _files
 from divecore.body import solids
 from divecore.cli import main
-
-
-def call(*argv):
-    """main(argv) -> (exit status, stdout, stderr)."""
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            status = main(list(argv))
-        except SystemExit as exit_:
-            status = 0 if exit_.code is None else exit_.code
-    return status, out.getvalue(), err.getvalue()
+from test_cli import call  # main(argv) -> (exit status, stdout, stderr)
 
 
 def divecore_command(*argv):
@@ -143,13 +133,13 @@ def test_out_is_checked_before_the_scan(tmp_path, monkeypatch, where, words):
     assert status == 1 and stdout == "" and words in stderr and stderr.count("\n") == 1
 
 
-@pytest.mark.skipif(os.geteuid() == 0, reason="root writes anywhere")
-def test_out_in_a_read_only_directory(tmp_path):
-    tmp_path.chmod(0o500)
-    try:
-        status, _, stderr = call("scan", "e5", "-n", "10", "--out", str(tmp_path / "e5.csv"))
-    finally:
-        tmp_path.chmod(0o700)
+def test_out_in_a_read_only_directory(tmp_path, monkeypatch):
+    # The directory as a user without write permission sees it (root may write anywhere, so the
+    # permission is denied through os.access, which the check asks).
+    real_access = os.access
+    monkeypatch.setattr(_files.os, "access", lambda path, mode: False if os.fspath(path) == str(tmp_path)
+                        else real_access(path, mode))
+    status, _, stderr = call("scan", "e5", "-n", "10", "--out", str(tmp_path / "e5.csv"))
     assert status == 1 and "not writable" in stderr
 
 

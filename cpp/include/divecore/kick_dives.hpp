@@ -231,6 +231,36 @@ inline double max_twists(const Body& body, double somersaults, KickMechanism mec
   return most;
 }
 
+namespace detail {
+
+/// A kick dive's request and the model's tilts and coefficients, before its stages.
+inline KickDive start_kick_dive(const Body& body, const KickModel& model, KickMechanism mechanism, double somersaults,
+                                int twists, double l) {
+  KickDive dive;
+  dive.mechanism = mechanism;
+  dive.somersaults = somersaults, dive.twists = twists, dive.l = l;
+  dive.X = model.X, dive.Y = model.Y, dive.p = model.p;
+  dive.coefficients = kick_coefficients(body, mechanism);
+  return dive;
+}
+
+/// The rows and totals of a kick dive whose stages are set: the stages run from (0, l, 0) up to the
+/// final rest, whose row is the first rest's (the dive is symmetric in time, and the run enters
+/// the final rest within rounding of the unstable equilibrium, where the exact solution is
+/// ill-conditioned).
+inline void finish_kick_dive(KickDive& dive, const KickModel& model) {
+  dive.rows = model.rows(std::vector<Stage>(dive.stages.begin(), dive.stages.end() - 1), 1);
+  dive.rows.push_back(dive.rows.front());
+  dive.rows.back().stage = static_cast<int>(dive.stages.size());
+  for (const KickStage& row : dive.rows) {
+    dive.total_time += row.duration;
+    dive.total_somersaults += row.somersaults;
+    dive.total_twists += row.twists;
+  }
+}
+
+}  // namespace detail
+
 /// tab:5stage, fig:5stage: m somersaults and n twists with LU and HU kicks. Stage 1 and 5 rest at
 /// (0, l, 0); stage 3 is the DU orbit through R_x(-X) l (eq:L30, eq:L3orbit) for n periods T_3;
 /// tau_1 = tau_5 from the somersault condition (kick_coefficients). The rows come from the stages
@@ -240,22 +270,11 @@ inline double max_twists(const Body& body, double somersaults, KickMechanism mec
 inline KickDive five_stage_kick_dive(const Body& body, double somersaults, int twists, double l) {
   detail::require_dive("five_stage", somersaults, twists, l);
   const detail::KickModel model(body, l);
-  KickDive dive;
-  dive.mechanism = KickMechanism::five_stage;
-  dive.somersaults = somersaults, dive.twists = twists, dive.l = l;
-  dive.X = model.X, dive.Y = model.Y, dive.p = model.p;
-  dive.coefficients = kick_coefficients(body, dive.mechanism);
+  KickDive dive = detail::start_kick_dive(body, model, KickMechanism::five_stage, somersaults, twists, l);
   const double tau1 = detail::pure_somersault_kick_time(dive.mechanism, dive.coefficients, somersaults, twists, l);
   dive.stages = {Stage::rest("UU", tau1), Stage::kick("LU"), Stage::rest("DU", twists * model.orbit3.period()),
                  Stage::kick("HU"), Stage::rest("UU", tau1)};
-  dive.rows = model.rows(std::vector<Stage>(dive.stages.begin(), dive.stages.end() - 1), 1);
-  dive.rows.push_back(dive.rows.front());
-  dive.rows.back().stage = 5;
-  for (const KickStage& row : dive.rows) {
-    dive.total_time += row.duration;
-    dive.total_somersaults += row.somersaults;
-    dive.total_twists += row.twists;
-  }
+  detail::finish_kick_dive(dive, model);
   return dive;
 }
 
@@ -268,11 +287,7 @@ inline KickDive five_stage_kick_dive(const Body& body, double somersaults, int t
 inline KickDive nine_stage_kick_dive(const Body& body, double somersaults, int twists, double l) {
   detail::require_dive("nine_stage", somersaults, twists, l);
   const detail::KickModel model(body, l);
-  KickDive dive;
-  dive.mechanism = KickMechanism::nine_stage;
-  dive.somersaults = somersaults, dive.twists = twists, dive.l = l;
-  dive.X = model.X, dive.Y = model.Y, dive.p = model.p;
-  dive.coefficients = kick_coefficients(body, dive.mechanism);
+  KickDive dive = detail::start_kick_dive(body, model, KickMechanism::nine_stage, somersaults, twists, l);
   const double tau1 = detail::pure_somersault_kick_time(dive.mechanism, dive.coefficients, somersaults, twists, l);
   const RigidOrbit& o3 = model.orbit3;
   const RigidOrbit o5(detail::shape_inertia(body, "UD"), kick(model.Y, o3(o3.period() / 2)));
@@ -280,14 +295,7 @@ inline KickDive nine_stage_kick_dive(const Body& body, double somersaults, int t
   dive.stages = {Stage::rest("UU", tau1), Stage::kick("LU"), Stage::rest("DU", tau3), Stage::kick("HL"),
                  Stage::rest("UD", (twists - 1) * o5.period()), Stage::kick("LH"), Stage::rest("DU", tau3),
                  Stage::kick("HU"), Stage::rest("UU", tau1)};
-  dive.rows = model.rows(std::vector<Stage>(dive.stages.begin(), dive.stages.end() - 1), 1);
-  dive.rows.push_back(dive.rows.front());
-  dive.rows.back().stage = 9;
-  for (const KickStage& row : dive.rows) {
-    dive.total_time += row.duration;
-    dive.total_somersaults += row.somersaults;
-    dive.total_twists += row.twists;
-  }
+  detail::finish_kick_dive(dive, model);
   return dive;
 }
 
